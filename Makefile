@@ -1,0 +1,34 @@
+# Every target sets up .venv on its own first, so a fresh clone needs only `make demo` or `make test`.
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed-stamp
+OUT    ?= out
+
+.PHONY: venv demo test test-all bench lint clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e ".[dev]"
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+demo: venv
+	$(VENV)/bin/drake-cpg demo --out $(OUT)
+
+test: venv
+	MPLBACKEND=Agg $(PY) -m pytest -q -m "not slow"
+
+test-all: venv
+	MPLBACKEND=Agg $(PY) -m pytest -q
+
+bench: venv
+	$(VENV)/bin/drake-cpg bench --out docs/benchmarks.md
+
+lint: venv
+	$(VENV)/bin/ruff check drake_cpg tests examples
+
+clean:
+	rm -rf $(VENV) $(OUT) build *.egg-info

@@ -1,0 +1,11 @@
+"""drake_cpg: a four-layer, biologically inspired walking controller for a simulated NAO on Drake.
+
+Layers (each a Drake system, see docs/architecture.md):
+  hldu  High Level Decision Unit: paths and where the robot is relative to them.
+  mlr   Mesencephalic Locomotor Region: the policy vector, learned by policy gradient.
+  cpg   Learner-CPG neural networks of adaptive oscillatory neurons.
+  llj   Low Level Joint layer: one PID per joint within NAO's motor limits.
+plus nao (model, plant, sensors) and cli.
+"""
+
+__version__ = "0.1.0"

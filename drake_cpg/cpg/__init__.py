@@ -1,0 +1,1 @@
+"""CPG layer: Learner-CPG neural networks of adaptive oscillatory neurons."""

@@ -1,0 +1,67 @@
+"""NAO joint and motor names, their order in every vector of the project, and the facts table.
+
+Vector layouts (everywhere in drake_cpg, in this order):
+
+| index | motor (25)       | joint (26)       |
+|------:|------------------|------------------|
+| 0     | HeadYaw          | HeadYaw          |
+| 1     | HeadPitch        | HeadPitch        |
+| 2–7   | LShoulderPitch, LShoulderRoll, LElbowYaw, LElbowRoll, LWristYaw, LHand | same |
+| 8–13  | LHipYawPitch, LHipRoll, LHipPitch, LKneePitch, LAnklePitch, LAnkleRoll | same |
+| 14    | —                | RHipYawPitch (follows LHipYawPitch: one motor drives both) |
+| 14–18 / 15–19 | RHipRoll, RHipPitch, RKneePitch, RAnklePitch, RAnkleRoll | same |
+| 19–24 / 20–25 | RShoulderPitch, RShoulderRoll, RElbowYaw, RElbowRoll, RWristYaw, RHand | same |
+
+This is NAOqi's body-joint order. Motor vectors (desired angles, torques, gains) have 25 entries:
+the joint order without RHipYawPitch. Angles in rad, rates in rad/s, torques in N·m.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from importlib import resources
+from pathlib import Path
+
+JOINTS: tuple[str, ...] = (
+    "HeadYaw", "HeadPitch",
+    "LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll", "LWristYaw", "LHand",
+    "LHipYawPitch", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll",
+    "RHipYawPitch", "RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll",
+    "RShoulderPitch", "RShoulderRoll", "RElbowYaw", "RElbowRoll", "RWristYaw", "RHand",
+)
+# RHipYawPitch has no motor of its own: a coupler constraint ties it to LHipYawPitch.
+COUPLED_JOINT = "RHipYawPitch"
+COUPLED_TO = "LHipYawPitch"
+MOTORS: tuple[str, ...] = tuple(j for j in JOINTS if j != COUPLED_JOINT)
+
+# The eight force-sensitive resistors, in the order of every foot-pressure vector:
+# left foot front-left, front-right, rear-left, rear-right, then the right foot likewise.
+FSRS: tuple[str, ...] = (
+    "LFsrFL", "LFsrFR", "LFsrRL", "LFsrRR",
+    "RFsrFL", "RFsrFR", "RFsrRL", "RFsrRR",
+)
+FEET: tuple[str, str] = ("l_ankle", "r_ankle")
+SOLES: tuple[str, str] = ("l_sole", "r_sole")
+TORSO = "torso"
+IMU_GYRO_FRAME = "ImuTorsoGyrometer_frame"
+IMU_ACCEL_FRAME = "ImuTorsoAccelerometer_frame"
+
+MODEL_URDF = "nao/nao.urdf"
+FACTS_YAML = "nao/nao_h25_v50.yaml"
+
+
+def model_path(name: str = MODEL_URDF) -> Path:
+    """Path of a file of the packaged NAO model (works after a non-editable install too)."""
+    return Path(str(resources.files("drake_cpg.models").joinpath(name)))
+
+
+@cache
+def facts() -> dict:
+    """The NAO H25 V5.0 facts table (links, joints, limits, sensor frames) as a dict."""
+    from pydrake.common.yaml import yaml_load
+
+    return yaml_load(filename=str(model_path(FACTS_YAML)))
+
+
+def joint_facts() -> dict[str, dict]:
+    return {j["name"]: j for j in facts()["joints"]}

@@ -1,0 +1,149 @@
+"""NAO's sensors as Drake systems: torso IMU, eight foot FSRs, joint encoders.
+
+| system / output port                | size | unit       | layout                              |
+|--------------------------------------|-----:|------------|-------------------------------------|
+| imu_gyroscope / measurement          | 3    | rad/s      | torso angular velocity, gyro frame  |
+| imu_accelerometer / measurement      | 3    | m/s²       | proper acceleration (+9.81 z, rest) |
+| foot_pressure / fsr_forces           | 8    | N          | normal force per FSR, FSRS order    |
+| foot_pressure / foot_forces          | 2    | N          | total on the left, right sole       |
+| foot_pressure / center_of_pressure   | 4    | m          | left x, y, right x, y, sole frames  |
+| joint_encoders / y0                  | 50   | rad, rad/s | motor angles then rates, MOTORS     |
+
+A foot's centre of pressure is 0 while it carries less than UNLOADED_N.
+The FSR readings are the contact forces of the four sole spheres placed at the FSR positions;
+the centre of pressure is the force-weighted mean of the FSR positions, as NAO computes it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.math import RigidTransform
+from pydrake.multibody.plant import ContactResults
+from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
+from pydrake.systems.primitives import MatrixGain
+from pydrake.systems.sensors import Accelerometer, Gyroscope
+
+from drake_cpg.nao.joints import FSRS, IMU_ACCEL_FRAME, IMU_GYRO_FRAME, TORSO, facts
+from drake_cpg.nao.world import NaoHandles
+
+# A foot carrying less than this is unloaded: its centre of pressure is reported as 0.
+UNLOADED_N = 0.5
+
+
+def fsr_positions() -> np.ndarray:
+    """(8, 2) FSR positions in their sole frame (m), FSRS order."""
+    frames = {f["name"]: f for f in facts()["frames"]}
+    return np.array([frames[f"{s}_frame"]["xyz_m"][:2] for s in FSRS])
+
+
+def center_of_pressure(fsr_forces: np.ndarray, positions: np.ndarray | None = None
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """Per-foot total force (2,) and centre of pressure (4,) from the eight FSR forces (N)."""
+    positions = fsr_positions() if positions is None else positions
+    f = np.asarray(fsr_forces, dtype=float).reshape(2, 4)
+    totals = f.sum(axis=1)
+    cop = np.zeros((2, 2))
+    loaded = totals > UNLOADED_N
+    cop[loaded] = (np.einsum("fk,fkd->fd", f, positions.reshape(2, 4, 2))[loaded]
+                   / totals[loaded, None])
+    return totals, cop.ravel()
+
+
+class FootPressureSensor(LeafSystem):
+    """Eight FSR normal forces from the plant's contact results.
+
+    Input  contact_results (abstract ContactResults).
+    Output fsr_forces (8, N), foot_forces (2, N), center_of_pressure (4, m): see module table.
+    """
+
+    def __init__(self, nao: NaoHandles):
+        super().__init__()
+        inspector = nao.scene_graph.model_inspector()
+        self._slot = {}
+        for body in (nao.plant.GetBodyByName(b, nao.model) for b in ("l_ankle", "r_ankle")):
+            for gid in nao.plant.GetCollisionGeometriesForBody(body):
+                name = inspector.GetName(gid).split("::")[-1].removesuffix("_collision")
+                if name in FSRS:
+                    self._slot[gid] = FSRS.index(name)
+        if len(self._slot) != len(FSRS):
+            raise ValueError(f"found {len(self._slot)} FSR spheres in the model, expected 8")
+        self._positions = fsr_positions()
+        self.contact_results_input = self.DeclareAbstractInputPort(
+            "contact_results", nao.plant.get_contact_results_output_port().Allocate())
+        self.fsr_forces_output = self.DeclareVectorOutputPort("fsr_forces", 8, self.CalcFsr)
+        self.foot_forces_output = self.DeclareVectorOutputPort("foot_forces", 2, self.CalcFeet)
+        self.center_of_pressure_output = self.DeclareVectorOutputPort(
+            "center_of_pressure", 4, self.CalcCop)
+
+    def fsr_forces(self, context) -> np.ndarray:
+        results: ContactResults = self.contact_results_input.Eval(context)
+        forces = np.zeros(8)
+        for i in range(results.num_point_pair_contacts()):
+            info = results.point_pair_contact_info(i)
+            pair = info.point_pair()
+            slot = self._slot.get(pair.id_A, self._slot.get(pair.id_B))
+            if slot is not None:
+                # Normal component of the contact force; its sign depends on which of the two
+                # geometries Drake calls A, its size does not.
+                forces[slot] += abs(info.contact_force().dot(pair.nhat_BA_W))
+        return forces
+
+    def CalcFsr(self, context, output):
+        output.SetFromVector(self.fsr_forces(context))
+
+    def CalcFeet(self, context, output):
+        output.SetFromVector(center_of_pressure(self.fsr_forces(context), self._positions)[0])
+
+    def CalcCop(self, context, output):
+        output.SetFromVector(center_of_pressure(self.fsr_forces(context), self._positions)[1])
+
+
+@dataclass
+class NaoSensors:
+    """Output ports of NAO's sensors (see the module table for units and layouts)."""
+
+    gyro: OutputPort
+    accelerometer: OutputPort
+    fsr_forces: OutputPort
+    foot_forces: OutputPort
+    center_of_pressure: OutputPort
+    estimated_state: OutputPort
+
+
+def AddNaoSensors(builder: DiagramBuilder, nao: NaoHandles) -> NaoSensors:
+    """Adds the IMU (Drake's Gyroscope and Accelerometer), the foot pressure and the joint
+    encoders, wired to the plant."""
+    plant = nao.plant
+    torso = plant.GetBodyByName(TORSO, nao.model)
+    gyro_frame = plant.GetFrameByName(IMU_GYRO_FRAME, nao.model)
+    accel_frame = plant.GetFrameByName(IMU_ACCEL_FRAME, nao.model)
+    gyro = builder.AddNamedSystem("imu_gyroscope", Gyroscope(
+        torso, RigidTransform(gyro_frame.GetFixedPoseInBodyFrame())))
+    accel = builder.AddNamedSystem("imu_accelerometer", Accelerometer(
+        torso, RigidTransform(accel_frame.GetFixedPoseInBodyFrame()),
+        plant.gravity_field().gravity_vector()))
+    for sensor in (gyro, accel):
+        builder.Connect(plant.get_body_poses_output_port(), sensor.GetInputPort("body_poses"))
+        builder.Connect(plant.get_body_spatial_velocities_output_port(),
+                        sensor.GetInputPort("body_spatial_velocities"))
+    builder.Connect(plant.get_body_spatial_accelerations_output_port(),
+                    accel.GetInputPort("body_spatial_accelerations"))
+    feet = builder.AddNamedSystem("foot_pressure", FootPressureSensor(nao))
+    builder.Connect(plant.get_contact_results_output_port(), feet.contact_results_input)
+    return NaoSensors(
+        gyro=gyro.get_output_port(), accelerometer=accel.get_output_port(),
+        fsr_forces=feet.fsr_forces_output, foot_forces=feet.foot_forces_output,
+        center_of_pressure=feet.center_of_pressure_output,
+        estimated_state=AddJointEncoders(builder, nao),
+    )
+
+
+def AddJointEncoders(builder: DiagramBuilder, nao: NaoHandles) -> OutputPort:
+    """Motor joint angles and rates (2·25, rad then rad/s) from the plant state, by a selector
+    matrix (all C++)."""
+    selector = nao.plant.MakeStateSelectorMatrix(nao.motor_joint_indices())
+    encoders = builder.AddNamedSystem("joint_encoders", MatrixGain(selector))
+    builder.Connect(nao.plant.get_state_output_port(), encoders.get_input_port())
+    return encoders.get_output_port()

@@ -1,0 +1,207 @@
+"""The NAO world: MultibodyPlant + SceneGraph, ground, gravity (slopes), the NAO standing.
+
+`AddNao(builder, config)` is the one place a NAO enters a diagram. Slopes rotate gravity about
+the ground's y axis (the cheapest slope: the ground stays the plane z = 0, and "uphill" is +x for
+a positive slope), so the torso height and the path stay measured in the ground frame.
+"""
+
+# No `from __future__ import annotations` here: yaml_load_typed reads the dataclasses' field
+# types at run time, and string annotations would hide them.
+
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.geometry import (
+    Box,
+    CollisionFilterDeclaration,
+    GeometrySet,
+    ProximityProperties,
+    RoleAssign,
+    SceneGraph,
+)
+from pydrake.math import RigidTransform
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import (
+    AddMultibodyPlant,
+    CoulombFriction,
+    MultibodyPlant,
+    MultibodyPlantConfig,
+)
+from pydrake.multibody.tree import ModelInstanceIndex, PdControllerGains
+
+from drake_cpg.errors import InputError
+from drake_cpg.io import require_finite
+from drake_cpg.nao.joints import COUPLED_JOINT, FEET, JOINTS, MOTORS, SOLES, TORSO, model_path
+
+GRAVITY = 9.81  # m/s²
+
+# A slightly crouched stance (rad): knees bent so the legs are off their singularity, feet flat
+# (hip + knee + ankle pitch = 0), arms hanging forward of the torso.
+STAND_POSE: dict[str, float] = {
+    "LHipPitch": -0.35, "LKneePitch": 0.70, "LAnklePitch": -0.35,
+    "RHipPitch": -0.35, "RKneePitch": 0.70, "RAnklePitch": -0.35,
+    "LShoulderPitch": 1.45, "LShoulderRoll": 0.15, "LElbowYaw": -1.2, "LElbowRoll": -0.5,
+    "RShoulderPitch": 1.45, "RShoulderRoll": -0.15, "RElbowYaw": 1.2, "RElbowRoll": 0.5,
+    "LHand": 0.25, "RHand": 0.25,
+}
+
+
+@dataclass
+class WorldConfig:
+    """The physical world the NAO stands in."""
+
+    # Plant: time step (s; 0 = continuous), contact model and approximation. Point contact on
+    # the foot spheres; SAP is the only approximation that supports the HipYawPitch coupler.
+    plant: MultibodyPlantConfig = field(default_factory=lambda: MultibodyPlantConfig(
+        time_step=1e-3, discrete_contact_approximation="sap", contact_model="point",
+        penetration_allowance=5e-4))
+    # Coulomb friction coefficient between sole and ground (static = dynamic), dimensionless.
+    friction: float = 1.0
+    # Ground slope, degrees; positive: the robot facing +x walks uphill.
+    slope_deg: float = 0.0
+
+    def validate(self) -> None:
+        require_finite("time_step", self.plant.time_step, nonnegative=True)
+        require_finite("friction", self.friction, positive=True, hi=10.0)
+        require_finite("slope_deg", self.slope_deg, lo=-45.0, hi=45.0)
+        if self.plant.time_step == 0 and self.plant.discrete_contact_approximation:
+            # A continuous plant ignores the approximation; say so rather than silently differ.
+            raise InputError("a continuous plant (time_step 0) takes no "
+                             "discrete_contact_approximation; set it to ''")
+
+    def gravity_vector(self) -> np.ndarray:
+        a = math.radians(self.slope_deg)
+        # Walking +x uphill on a slope of angle a: gravity tilts towards -x in the ground frame.
+        return GRAVITY * np.array([-math.sin(a), 0.0, -math.cos(a)])
+
+
+@dataclass
+class NaoHandles:
+    """What AddNao put in the builder."""
+
+    plant: MultibodyPlant
+    scene_graph: SceneGraph
+    model: ModelInstanceIndex
+    config: WorldConfig
+
+    def motor_joint_indices(self) -> list:
+        return [self.plant.GetJointByName(n, self.model).index() for n in MOTORS]
+
+    def effort_limits(self) -> np.ndarray:
+        return np.array([self.plant.GetJointActuatorByName(n, self.model).effort_limit()
+                         for n in MOTORS])
+
+    def velocity_limits(self) -> np.ndarray:
+        return np.array([self.plant.GetJointByName(n, self.model).velocity_upper_limits()[0]
+                         for n in MOTORS])
+
+
+def AddNao(builder, config: WorldConfig | None = None, *,
+           pd_gains: tuple[np.ndarray, np.ndarray] | None = None,
+           weld_torso: RigidTransform | None = None) -> NaoHandles:
+    """Adds plant, scene graph, ground and NAO to `builder`; finalises the plant.
+
+    pd_gains: (kp, kd) per motor (N·m/rad, N·m·s/rad), MOTORS order, for the plant's implicit PD
+      controllers (the LLJ's P and D on a discrete plant); None leaves the actuators torque-driven.
+    weld_torso: weld the torso to the world at this pose (fixed-base analysis models).
+    """
+    config = config or WorldConfig()
+    config.validate()
+    plant, scene_graph = AddMultibodyPlant(config.plant, builder)
+    plant.set_name("nao_plant")
+    scene_graph.set_name("scene_graph")
+    (model,) = Parser(plant).AddModels(str(model_path()))
+    plant.mutable_gravity_field().set_gravity_vector(config.gravity_vector())
+    if weld_torso is not None:
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName(TORSO, model), weld_torso)
+        if config.plant.time_step == 0:
+            # The coupler constraint needs a discrete plant: hold RHipYawPitch at 0 (the stance
+            # value of its partner) by a weld instead.
+            _weld_joint_at_zero(plant, COUPLED_JOINT, model)
+    elif config.plant.time_step == 0:
+        raise InputError("a free-standing NAO needs a discrete plant (time_step > 0): the "
+                         "HipYawPitch coupler constraint is a SAP constraint")
+    _add_ground(plant, config.friction)
+    if pd_gains is not None:
+        if config.plant.time_step == 0:
+            raise InputError("implicit PD gains need a discrete plant (time_step > 0)")
+        kp, kd = pd_gains
+        for i, name in enumerate(MOTORS):
+            plant.GetJointActuatorByName(name, model).set_controller_gains(
+                PdControllerGains(p=float(kp[i]), d=float(kd[i])))
+    plant.Finalize()
+    _set_foot_friction(plant, scene_graph, model, config.friction)
+    _set_default_stance(plant, model, floating=weld_torso is None)
+    return NaoHandles(plant, scene_graph, model, config)
+
+
+def _weld_joint_at_zero(plant: MultibodyPlant, name: str, model) -> None:
+    for constraint in plant.GetConstraintIds():  # the parser's coupler on this joint
+        plant.RemoveConstraint(constraint)
+    joint = plant.GetJointByName(name, model)
+    parent, child = joint.frame_on_parent(), joint.frame_on_child()
+    plant.RemoveJoint(joint)
+    plant.WeldFrames(parent, child, RigidTransform())
+
+
+def _add_ground(plant: MultibodyPlant, friction: float) -> None:
+    mu = CoulombFriction(friction, friction)
+    # A thick box rather than a HalfSpace: same contact, and no deformable-contact warning.
+    plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform([0, 0, -0.5]),
+                                    Box(50.0, 50.0, 1.0), "ground_collision", mu)
+    plant.RegisterVisualGeometry(plant.world_body(), RigidTransform([0, 0, -0.005]),
+                                 Box(20.0, 20.0, 0.01), "ground_visual",
+                                 np.array([0.55, 0.6, 0.55, 1.0]))
+
+
+def _set_foot_friction(plant, scene_graph, model, friction: float) -> None:
+    """Gives every NAO collision geometry the ground's friction, so the combined coefficient
+    Drake uses, 2·μa·μb/(μa + μb), equals `friction` itself."""
+    inspector = scene_graph.model_inspector()
+    source = plant.get_source_id()
+    ids = []
+    for body_index in plant.GetBodyIndices(model):
+        for gid in plant.GetCollisionGeometriesForBody(plant.get_body(body_index)):
+            props = ProximityProperties(inspector.GetProximityProperties(gid))
+            props.UpdateProperty("material", "coulomb_friction", CoulombFriction(friction,
+                                                                                  friction))
+            scene_graph.AssignRole(source, gid, props, RoleAssign.kReplace)
+            ids.append(gid)
+    # The feet may touch each other in a fall; nothing else of the robot collides with itself.
+    feet = [g for g in ids if inspector.GetName(g).split("::")[-1].startswith(("LFsr", "RFsr"))]
+    others = [g for g in ids if g not in feet]
+    scene_graph.collision_filter_manager().Apply(
+        CollisionFilterDeclaration().ExcludeWithin(GeometrySet(others)))
+
+
+def stand_positions() -> dict[str, float]:
+    """Joint angles (rad) of the standing pose, every joint named."""
+    return {j: STAND_POSE.get(j, 0.0) for j in JOINTS}
+
+
+def motor_stand_pose() -> np.ndarray:
+    """The standing pose as a motor vector (rad, MOTORS order)."""
+    pose = stand_positions()
+    return np.array([pose[m] for m in MOTORS])
+
+
+def _set_default_stance(plant: MultibodyPlant, model, floating: bool) -> None:
+    """Default joint angles = STAND_POSE; a free torso placed upright with the soles on z = 0."""
+    for name, q in stand_positions().items():
+        if plant.HasJointNamed(name, model):
+            plant.GetJointByName(name, model).set_default_angle(q)
+    if not floating:
+        return
+    context = plant.CreateDefaultContext()
+    torso = plant.GetBodyByName(TORSO, model)
+    sole_z = [plant.CalcRelativeTransform(context, torso.body_frame(),
+                                          plant.GetFrameByName(s, model)).translation()[2]
+              for s in SOLES]
+    # Soles just touching: a hair of penetration makes the first step settle without a drop.
+    plant.SetDefaultFloatingBaseBodyPose(torso, RigidTransform([0.0, 0.0, -min(sole_z) - 2e-5]))
+
+
+__all__ = ["AddNao", "NaoHandles", "WorldConfig", "STAND_POSE", "stand_positions",
+           "motor_stand_pose", "FEET", "GRAVITY"]

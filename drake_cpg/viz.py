@@ -1,0 +1,54 @@
+"""Meshcat replays and matplotlib figures, written atomically."""
+
+from __future__ import annotations
+
+import io
+import os
+from contextlib import contextmanager
+
+from pydrake.geometry import Meshcat, MeshcatParams
+
+from drake_cpg.io import atomic_write
+
+
+def make_meshcat(live: bool) -> Meshcat:
+    """A Meshcat server on localhost; `live` prints its URL for a browser."""
+    meshcat = Meshcat(MeshcatParams(host="localhost"))
+    if live:
+        print(f"Meshcat: {meshcat.web_url()}", flush=True)
+    return meshcat
+
+
+@contextmanager
+def recording(meshcat: Meshcat | None, path: str | os.PathLike | None):
+    """Records what the visualiser publishes inside the block; writes a self-contained HTML
+    replay to `path` afterwards (nothing is written if the block raises)."""
+    if meshcat is None or path is None:
+        yield
+        return
+    meshcat.StartRecording(set_visualizations_while_recording=False)
+    yield
+    meshcat.StopRecording()
+    meshcat.PublishRecording()
+    atomic_write(path, meshcat.StaticHtml())
+
+
+def save_figure(fig, path: str | os.PathLike) -> None:
+    """Writes a matplotlib figure as PNG via a temporary file."""
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    atomic_write(path, buf.getvalue())
+
+
+def new_figure(rows: int, cols: int = 1, *, size=(10.0, 2.4)):
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(rows, cols, figsize=(size[0], size[1] * rows), sharex=True,
+                             squeeze=False)
+    return fig, axes[:, 0] if cols == 1 else axes

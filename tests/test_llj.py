@@ -1,0 +1,123 @@
+"""The LLJ joint PID: numerics, step response, limits, scalar conversion and Linearize."""
+
+import numpy as np
+import pytest
+from pydrake.autodiffutils import AutoDiffXd
+from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
+from pydrake.systems.framework import InputPortSelection, OutputPortSelection
+from pydrake.systems.primitives import Linearize
+
+from drake_cpg.diagrams import MakeJointLoopDiagram, joint_loop_equilibrium
+from drake_cpg.errors import InputError
+from drake_cpg.llj.pid import JointPid, JointPid_, LljConfig, PidGains, pid_torque, velocity_cut
+from drake_cpg.nao.joints import MOTORS
+from drake_cpg.nao.world import motor_stand_pose
+from drake_cpg.stand import StandScenario
+
+
+def test_gains_by_limb_and_override():
+    cfg = LljConfig(overrides={"LKneePitch": PidGains(kp=1.0, kd=2.0, ki=3.0)})
+    kp, kd, ki = cfg.gains()
+    assert kp.shape == (25,)
+    assert kp[MOTORS.index("LKneePitch")] == 1.0 and ki[MOTORS.index("LKneePitch")] == 3.0
+    assert kp[MOTORS.index("RKneePitch")] == cfg.legs.kp
+    assert kp[MOTORS.index("HeadYaw")] == cfg.head.kp
+    assert kp[MOTORS.index("LWristYaw")] == cfg.arms.kp
+
+
+@pytest.mark.parametrize("cfg, message", [
+    (LljConfig(mode="magic"), "llj.mode"),
+    (LljConfig(overrides={"Tail": PidGains()}), "unknown motor"),
+    (LljConfig(legs=PidGains(kp=-1.0)), "llj.legs.kp"),
+    (LljConfig(arms=PidGains(kd=float("nan"))), "llj.arms.kd"),
+])
+def test_bad_gains_are_refused(cfg, message):
+    with pytest.raises(InputError, match=message):
+        cfg.validate()
+
+
+def test_pid_torque_and_saturation():
+    u, u_sat = pid_torque(np.array([0.1, -1.0]), np.array([1.0, 0.0]), np.array([0.2, 0.0]),
+                          kp=np.array([10.0, 10.0]), kd=np.array([0.5, 0.5]),
+                          tau_max=np.array([3.0, 3.0]))
+    assert u == pytest.approx([1.0 + 0.5 + 0.2, -10.0])
+    assert u_sat == pytest.approx([1.7, -3.0])
+
+
+def test_velocity_cut_only_blocks_further_acceleration():
+    out = velocity_cut(np.array([1.0, -1.0, 1.0]), np.array([5.0, 5.0, 1.0]), np.full(3, 4.0))
+    assert out == pytest.approx([0.0, -1.0, 1.0])
+
+
+def _single_pid(mode):
+    return JointPid([10.0], [1.0], [5.0], [3.0], [6.0], mode, 20.0)
+
+
+def test_anti_windup_bleeds_the_integral_when_saturated():
+    pid = _single_pid("explicit")
+    ctx = pid.CreateDefaultContext()
+    pid.desired_state_input.FixValue(ctx, [1.0, 0.0])  # 10 N·m wanted, 3 N·m available
+    pid.estimated_state_input.FixValue(ctx, [0.0, 0.0])
+    ctx.SetContinuousState([2.0])
+    # ṡ = ki·e + k_aw·(u_sat − u) = 5 + 20·(3 − 12) < 0: the integral unwinds.
+    assert pid.EvalTimeDerivatives(ctx).CopyToVector()[0] == pytest.approx(5.0 - 180.0)
+    assert pid.control_output.Eval(ctx)[0] == pytest.approx(3.0)
+    # Not saturated: a plain integrator.
+    pid.desired_state_input.FixValue(ctx, [0.01, 0.0])
+    ctx.SetContinuousState([0.0])
+    assert pid.EvalTimeDerivatives(ctx).CopyToVector()[0] == pytest.approx(0.05)
+
+
+def test_implicit_mode_outputs_only_the_integral():
+    pid = _single_pid("implicit_pd")
+    ctx = pid.CreateDefaultContext()
+    pid.desired_state_input.FixValue(ctx, [0.5, 0.0])
+    pid.estimated_state_input.FixValue(ctx, [0.0, 0.0])
+    ctx.SetContinuousState([0.7])
+    assert pid.control_output.Eval(ctx)[0] == pytest.approx(0.7)
+    ctx.SetContinuousState([7.0])
+    assert pid.control_output.Eval(ctx)[0] == pytest.approx(3.0)
+
+
+def test_scalar_conversion_keeps_everything():
+    pid = _single_pid("explicit")
+    ad = pid.ToAutoDiffXd()
+    assert isinstance(ad, JointPid_[AutoDiffXd])
+    ctx = ad.CreateDefaultContext()
+    ad.desired_state_input.FixValue(ctx, [AutoDiffXd(1.0), AutoDiffXd(0.0)])
+    ad.estimated_state_input.FixValue(ctx, [AutoDiffXd(0.0), AutoDiffXd(0.0)])
+    ctx.SetContinuousState([AutoDiffXd(2.0)])
+    assert ad.EvalTimeDerivatives(ctx).CopyToVector()[0].value() == pytest.approx(-175.0)
+
+
+def test_knee_step_response():
+    desired = np.concatenate([motor_stand_pose(), np.zeros(25)])
+    k = MOTORS.index("LKneePitch")
+    desired[k] += 0.2
+    loop = MakeJointLoopDiagram(time_step=1e-3, desired=desired)
+    sim = Simulator(loop.diagram)
+    ApplySimulatorConfig(StandScenario().simulator, sim)
+    plant = loop.nao.plant
+    knee = plant.GetJointByName("LKneePitch")
+    response = []
+    for t in (0.05, 0.3, 2.0):
+        sim.AdvanceTo(t)
+        response.append(knee.get_angle(plant.GetMyContextFromRoot(sim.get_context()))
+                        - motor_stand_pose()[k])
+    # Torque-limited rise (3 N·m), then the integral takes out the steady error.
+    assert 0.05 < response[0] < 0.19
+    assert abs(response[1] - 0.2) < 0.01
+    assert abs(response[2] - 0.2) < 2e-3
+    torque = loop.pid.control_output.Eval(loop.pid.GetMyContextFromRoot(sim.get_context()))
+    assert np.abs(torque).max() <= plant.GetJointActuatorByName("LKneePitch").effort_limit()
+
+
+def test_joint_loop_linearises_and_is_stable_at_the_standing_pose():
+    loop = MakeJointLoopDiagram()
+    context = joint_loop_equilibrium(loop)
+    linear = Linearize(loop.diagram, context, InputPortSelection.kNoInput,
+                       OutputPortSelection.kNoOutput, equilibrium_check_tolerance=1e-8)
+    A = linear.A()
+    assert A.shape == (75, 75)  # 25 joint angles, 25 rates, 25 integrals
+    eig = np.linalg.eigvals(A)
+    assert eig.real.max() < 0

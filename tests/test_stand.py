@@ -1,0 +1,138 @@
+"""The standing run, its CLI and its answers to bad input."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from drake_cpg.cli import main
+from drake_cpg.errors import InputError
+from drake_cpg.io import load_yaml_typed
+from drake_cpg.stand import StandScenario, run_stand, torso_height_and_tilt
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_same_run_twice_gives_identical_logs():
+    a = run_stand(StandScenario(simulation_duration=0.3))
+    b = run_stand(StandScenario(simulation_duration=0.3))
+    for name in a.logs.signals:
+        np.testing.assert_array_equal(a.logs[name], b.logs[name])
+
+
+def test_push_moves_the_torso_forward_and_a_big_one_fells():
+    small = StandScenario(simulation_duration=1.5)
+    small.push.impulse_Ns, small.push.start_s = 1.0, 0.5
+    r = run_stand(small)
+    assert not r.summary["fell"]
+    x = r.logs["plant_state"][:, 4]
+    assert x.max() > 1e-3  # the torso went forward (+x), then came back
+    big = StandScenario(simulation_duration=1.5)
+    big.push.impulse_Ns, big.push.start_s = 4.0, 0.5
+    assert run_stand(big).summary["fell"]
+
+
+def test_torso_tilt():
+    s = np.sin(np.radians(30) / 2)
+    state = np.array([[np.cos(np.radians(30) / 2), s, 0, 0, 0, 0, 0.3]])
+    h, tilt = torso_height_and_tilt(state)
+    assert h[0] == 0.3 and tilt[0] == pytest.approx(30.0)
+
+
+def test_stand_cli_json(tmp_path, capsys):
+    png, html = tmp_path / "s.png", tmp_path / "s.html"
+    assert main(["stand", "--duration", "0.3", "--json", "--plot", str(png),
+                 "--record", str(html)]) == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    for key in ("fell", "duration_s", "min_torso_height_m", "foot_force_total_N",
+                "max_joint_tracking_error_rad", "realtime_factor"):
+        assert key in out
+    assert out["fell"] is False and out["min_torso_height_m"] > 0.25
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    assert b"<html" in html.read_bytes()[:2000].lower()
+
+
+def test_config_file_and_flag_override(tmp_path):
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text("simulation_duration: 0.2\nworld:\n  friction: 0.7\n  slope_deg: 3.0\n")
+    scenario = load_yaml_typed(cfg, StandScenario)
+    assert scenario.world.friction == 0.7 and scenario.simulation_duration == 0.2
+    assert scenario.world.plant.time_step == 1e-3  # untouched defaults survive
+    assert main(["stand", "--config", str(cfg), "--slope-deg", "2"]) == 0
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--duration", "0"], "duration must be > 0"),
+    (["--duration", "-2"], "duration must be > 0"),
+    (["--time-step", "0"], "time step must be > 0"),
+    (["--time-step", "-0.001"], "time step must be > 0"),
+    (["--slope-deg", "46"], "slope_deg must be <= 45"),
+    (["--slope-deg", "-60"], "slope_deg must be >= -45"),
+    (["--friction", "nan"], "friction must be finite"),
+    (["--friction", "-0.5"], "friction must be > 0"),
+    (["--push-ns", "inf"], "push impulse must be finite"),
+    (["--config", "/no/such/file.yaml"], "config file not found"),
+])
+def test_bad_input_is_one_line_exit_2_and_no_output(tmp_path, capsys, args, message):
+    png = tmp_path / "out.png"
+    assert main(["stand", *args, "--plot", str(png)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err
+    assert not png.exists()
+
+
+@pytest.mark.parametrize("text, message", [
+    ("simulation_duration: 1.0\nwings: 2\n", "wings"),
+    ("world: {friction: lots}\n", "lots"),
+    ("world: [\n", "c.yaml"),
+])
+def test_malformed_config_is_refused(tmp_path, capsys, text, message):
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(text)
+    assert main(["stand", "--config", str(cfg)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err
+
+
+def test_existing_output_survives_a_refused_run(tmp_path):
+    png = tmp_path / "keep.png"
+    png.write_bytes(b"old")
+    assert main(["stand", "--duration", "0", "--plot", str(png)]) == 2
+    assert png.read_bytes() == b"old"
+
+
+def test_cli_process_has_no_traceback():
+    proc = subprocess.run([sys.executable, "-m", "drake_cpg.cli", "stand", "--slope-deg", "90"],
+                          capture_output=True, text=True, cwd=ROOT)
+    assert proc.returncode == 2
+    assert "Traceback" not in proc.stderr and "slope_deg" in proc.stderr
+
+
+def test_python_api_raises_input_error():
+    with pytest.raises(InputError, match="friction"):
+        s = StandScenario()
+        s.world.friction = float("nan")
+        run_stand(s)
+
+
+def test_example_stand_runs():
+    sys.path.insert(0, str(ROOT / "examples"))
+    try:
+        import stand as example
+    finally:
+        sys.path.pop(0)
+    out = example.run(duration=0.3)
+    assert out["torso_height_m"] > 0.3
+    assert sum(out["foot_forces_N"]) == pytest.approx(5.30535 * 9.81, rel=0.03)
+
+
+def test_bench_quick_writes_markdown(tmp_path, capsys):
+    md = tmp_path / "b.md"
+    assert main(["bench", "--quick", "--only", "nao", "--out", str(md), "--json"]) == 0
+    figures = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert figures["bare_plant_standing_realtime_factor_1ms"] > 0
+    text = md.read_text()
+    assert "# Benchmarks" in text and "bare plant" in text
