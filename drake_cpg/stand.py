@@ -74,11 +74,14 @@ def fell(plant_state: np.ndarray) -> bool:
 
 
 def simulate(built: StandingDiagram, scenario_duration: float, simulator: SimulatorConfig,
-             time_step: float) -> tuple[RunLogs, float]:
-    """Runs a built diagram from its defaults; returns the logs and the wall time of AdvanceTo."""
+             time_step: float, realtime: bool = False) -> tuple[RunLogs, float]:
+    """Runs a built diagram from its defaults; returns the logs and the wall time of AdvanceTo.
+    `realtime` paces the run at wall-clock speed, for a person watching Meshcat."""
     sim = Simulator(built.diagram)
     config = copy.copy(simulator)
     config.max_step_size = min(config.max_step_size, time_step)
+    if realtime:
+        config.target_realtime_rate = 1.0
     ApplySimulatorConfig(config, sim)
     sim.Initialize()
     start = time.perf_counter()
@@ -99,12 +102,12 @@ class StandResult:
     summary: dict
 
 
-def run_stand(scenario: StandScenario, meshcat=None) -> StandResult:
+def run_stand(scenario: StandScenario, meshcat=None, realtime: bool = False) -> StandResult:
     """Builds and simulates the standing diagram; summarises what happened."""
     scenario.validate()
     built = MakeStandingDiagram(scenario.world, scenario.llj, scenario.push, meshcat)
     logs, wall = simulate(built, scenario.simulation_duration, scenario.simulator,
-                          scenario.world.plant.time_step)
+                          scenario.world.plant.time_step, realtime)
     return StandResult(logs, summarise(logs, scenario.simulation_duration, wall))
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import os
+import sys
 from contextlib import contextmanager
 
 from pydrake.geometry import Meshcat, MeshcatParams
@@ -17,6 +18,18 @@ def make_meshcat(live: bool) -> Meshcat:
     if live:
         print(f"Meshcat: {meshcat.web_url()}", flush=True)
     return meshcat
+
+
+def hold_for_viewer(meshcat: Meshcat | None) -> None:
+    """Keeps a live Meshcat server up after a run until the user presses Enter (only when a
+    person is at the terminal: scripts and CI never wait)."""
+    if meshcat is None or not sys.stdin.isatty():
+        return
+    meshcat.PublishRecording()
+    try:
+        input(f"Replay at {meshcat.web_url()} — press Enter to quit. ")
+    except (EOFError, KeyboardInterrupt):
+        pass
 
 
 @contextmanager

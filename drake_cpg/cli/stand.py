@@ -23,7 +23,7 @@ def add_parser(sub) -> None:
 def run(args) -> int:
     from drake_cpg.io import load_yaml_typed
     from drake_cpg.stand import StandScenario, plot_stand, run_stand
-    from drake_cpg.viz import make_meshcat, recording
+    from drake_cpg.viz import hold_for_viewer, make_meshcat, recording
 
     check_output_path(args.record, ".html", "--record")
     check_output_path(args.plot, ".png", "--plot")
@@ -32,8 +32,10 @@ def run(args) -> int:
     scenario.validate()
     meshcat = make_meshcat(live=args.meshcat) if (args.meshcat or args.record) else None
     with recording(meshcat, args.record):
-        result = run_stand(scenario, meshcat)
+        result = run_stand(scenario, meshcat, realtime=args.meshcat)
     if args.plot:
         plot_stand(result.logs, args.plot)
     print_summary(result.summary, args.json)
+    if args.meshcat:
+        hold_for_viewer(meshcat)
     return 0

@@ -79,10 +79,16 @@ class LljConfig:
         return self.arms
 
 
+def saturate(u, limit):
+    """clip(u, −limit, limit); minimum/maximum are several times faster than np.clip on
+    25-vectors and work on AutoDiffXd arrays too."""
+    return np.minimum(np.maximum(u, -limit), limit)
+
+
 def pid_torque(e, edot, s, kp, kd, tau_max):
     """Unsaturated and saturated PID torque (N·m) for errors e (rad), ė (rad/s), integral s."""
     u = kp * e + kd * edot + s
-    return u, np.clip(u, -tau_max, tau_max)
+    return u, saturate(u, tau_max)
 
 
 def velocity_cut(u, v, v_max):
@@ -137,12 +143,13 @@ def JointPid_(T):
             return self._mode
 
         def _terms(self, context):
+            """Position error, integral, joint rates, PID torque and its saturation."""
             n = self._n
             xd = self.desired_state_input.Eval(context)
             x = self.estimated_state_input.Eval(context)
             s = context.get_continuous_state_vector().CopyToVector()
-            e, edot = xd[:n] - x[:n], xd[n:] - x[n:]
-            u, u_sat = pid_torque(e, edot, s, self._kp, self._kd, self._tau_max)
+            e = xd[:n] - x[:n]
+            u, u_sat = pid_torque(e, xd[n:] - x[n:], s, self._kp, self._kd, self._tau_max)
             return e, s, x[n:], u, u_sat
 
         def DoCalcTimeDerivatives(self, context, derivatives):
@@ -151,9 +158,12 @@ def JointPid_(T):
                 self._ki * e + self._k_aw * (u_sat - u))
 
         def CalcControl(self, context, output):
-            _, s, v, _, u_sat = self._terms(context)
-            out = u_sat if self._mode == "explicit" else np.clip(s, -self._tau_max,
-                                                                   self._tau_max)
+            if self._mode == "explicit":
+                _, _, v, _, out = self._terms(context)
+            else:  # the plant adds P and D; only the integral is ours
+                v = self.estimated_state_input.Eval(context)[self._n:]
+                out = saturate(context.get_continuous_state_vector().CopyToVector(),
+                               self._tau_max)
             output.SetFromVector(velocity_cut(out, v, self._v_max))
 
     return Impl

@@ -19,9 +19,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import ContactResults
-from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
+from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort, ValueProducer
 from pydrake.systems.primitives import MatrixGain
 from pydrake.systems.sensors import Accelerometer, Gyroscope
 
@@ -72,12 +73,20 @@ class FootPressureSensor(LeafSystem):
         self._positions = fsr_positions()
         self.contact_results_input = self.DeclareAbstractInputPort(
             "contact_results", nao.plant.get_contact_results_output_port().Allocate())
+        # The three outputs share one pass over the contacts (the pybind calls dominate).
+        self._forces_cache = self.DeclareCacheEntry(
+            "fsr_forces", ValueProducer(allocate=lambda: AbstractValue.Make(np.zeros(8)),
+                                        calc=self._calc_fsr_forces),
+            {self.contact_results_input.ticket()})
         self.fsr_forces_output = self.DeclareVectorOutputPort("fsr_forces", 8, self.CalcFsr)
         self.foot_forces_output = self.DeclareVectorOutputPort("foot_forces", 2, self.CalcFeet)
         self.center_of_pressure_output = self.DeclareVectorOutputPort(
             "center_of_pressure", 4, self.CalcCop)
 
     def fsr_forces(self, context) -> np.ndarray:
+        return self._forces_cache.Eval(context)
+
+    def _calc_fsr_forces(self, context, value) -> None:
         results: ContactResults = self.contact_results_input.Eval(context)
         forces = np.zeros(8)
         for i in range(results.num_point_pair_contacts()):
@@ -88,7 +97,7 @@ class FootPressureSensor(LeafSystem):
                 # Normal component of the contact force; its sign depends on which of the two
                 # geometries Drake calls A, its size does not.
                 forces[slot] += abs(info.contact_force().dot(pair.nhat_BA_W))
-        return forces
+        value.set_value(forces)
 
     def CalcFsr(self, context, output):
         output.SetFromVector(self.fsr_forces(context))

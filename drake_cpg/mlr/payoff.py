@@ -1,0 +1,91 @@
+"""The payoff of a walking trial: smoothness, precision and speed, each in [0, 1], and their
+weighted total; a fall subtracts a penalty. Formulas (docs/payoff.md):
+
+    smoothness = exp(−ω_rms / ω_ref) · exp(−ρ / ρ_ref)
+        ω_rms: RMS torso roll and pitch rate from the gyro (rad/s)
+        ρ:     RMS rate of change of the summed foot force, per body weight (1/s): impacts,
+               stumbles and hops make it large, a rolling gait keeps it small
+    precision  = exp(−e_rms / e_ref)          e_rms: RMS distance to the commanded path (m)
+    speed      = clip(v / v_cmd, 0, 1)        v: progress along the path per second (m/s)
+    total      = w_s·smoothness + w_p·precision + w_v·speed  (weights sum to 1)  − fall_penalty
+
+All terms are computed over the samples before a fall, so a trial that falls early is not
+rewarded for the calm of lying on the ground.
+"""
+
+# No `from __future__ import annotations`: PayoffConfig is loaded by yaml_load_typed.
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from drake_cpg.errors import InputError
+from drake_cpg.hldu.paths import PathSpec, lateral_error, progress
+from drake_cpg.io import require_finite
+
+
+@dataclass
+class PayoffConfig:
+    """Weights and reference scales of the payoff."""
+
+    w_smoothness: float = 0.2
+    w_precision: float = 0.4
+    w_speed: float = 0.4
+    gyro_ref: float = 0.5  # rad/s
+    force_rate_ref: float = 20.0  # 1/s (body weights per second)
+    lateral_ref: float = 0.05  # m
+    fall_penalty: float = 1.0
+
+    def validate(self) -> None:
+        ws = [require_finite(f"payoff.{n}", getattr(self, n), nonnegative=True)
+              for n in ("w_smoothness", "w_precision", "w_speed")]
+        if abs(sum(ws) - 1.0) > 1e-9:
+            raise InputError(f"payoff weights must sum to 1, got {sum(ws):g}")
+        for n in ("gyro_ref", "force_rate_ref", "lateral_ref"):
+            require_finite(f"payoff.{n}", getattr(self, n), positive=True)
+        require_finite("payoff.fall_penalty", self.fall_penalty, nonnegative=True)
+
+
+def smoothness(gyro, foot_force_total, t, body_weight_N: float, config: PayoffConfig) -> float:
+    gyro = np.asarray(gyro, dtype=float)
+    omega_rms = float(np.sqrt(np.mean(gyro[:, 0] ** 2 + gyro[:, 1] ** 2)))
+    rate = np.diff(np.asarray(foot_force_total, dtype=float)) / np.diff(t) / body_weight_N
+    rho = float(np.sqrt(np.mean(rate**2))) if rate.size else 0.0
+    return float(np.exp(-omega_rms / config.gyro_ref) * np.exp(-rho / config.force_rate_ref))
+
+
+def precision(path: PathSpec, xy, config: PayoffConfig) -> float:
+    e_rms = float(np.sqrt(np.mean(lateral_error(path, xy) ** 2)))
+    return float(np.exp(-e_rms / config.lateral_ref))
+
+
+def speed(path: PathSpec, xy, t) -> float:
+    s = progress(path, xy)
+    duration = float(t[-1] - t[0])
+    if duration <= 0:
+        return 0.0
+    return float(np.clip((s[-1] - s[0]) / duration / path.speed, 0.0, 1.0))
+
+
+def payoff(t, xy, gyro, foot_force_total, path: PathSpec, body_weight_N: float,
+           fell_at: float | None = None, config: PayoffConfig | None = None) -> dict:
+    """Every term and the total, as a dict {smoothness, precision, speed, total, fell}."""
+    config = config or PayoffConfig()
+    config.validate()
+    t = np.asarray(t, dtype=float)
+    keep = t < fell_at if fell_at is not None else np.ones_like(t, dtype=bool)
+    if keep.sum() < 3:
+        terms = dict(smoothness=0.0, precision=0.0, speed=0.0)
+    else:
+        xy_k = np.asarray(xy)[keep]
+        terms = dict(
+            smoothness=smoothness(np.asarray(gyro)[keep], np.asarray(foot_force_total)[keep],
+                                  t[keep], body_weight_N, config),
+            precision=precision(path, xy_k, config),
+            speed=speed(path, xy_k, t[keep]),
+        )
+    total = (config.w_smoothness * terms["smoothness"] + config.w_precision * terms["precision"]
+             + config.w_speed * terms["speed"])
+    if fell_at is not None:
+        total -= config.fall_penalty
+    return {**terms, "total": float(total), "fell": fell_at is not None}
