@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 PROVIDERS = (
     "drake_cpg.nao.benchmarks:sections",
     "drake_cpg.cpg.benchmarks:sections",
+    "drake_cpg.walk_benchmarks:sections",
 )
 
 
@@ -39,7 +40,7 @@ class Section:
 
 
 def machine_line() -> str:
-    import pydrake
+    from importlib.metadata import version
 
     cpu = platform.processor() or platform.machine()
     try:
@@ -49,7 +50,7 @@ def machine_line() -> str:
     except OSError:
         pass
     return (f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, "
-            f"pydrake {getattr(pydrake, '__version__', '?')}, {platform.system()}")
+            f"drake {version('drake')}, {platform.system()}")
 
 
 def run_all(quick: bool = False, only: list[str] | None = None) -> list[Section]:

@@ -84,8 +84,7 @@ def AddLlj(builder: DiagramBuilder, nao: NaoHandles, estimated_state: OutputPort
     """
     kp, kd, ki = config.gains()
     pid = builder.AddNamedSystem("llj", JointPid(
-        kp, kd, ki, nao.effort_limits(), nao.velocity_limits(), config.mode,
-        config.anti_windup_rate))
+        kp, kd, ki, nao.effort_limits(), config.mode, config.anti_windup_rate))
     builder.Connect(estimated_state, pid.estimated_state_input)
     builder.Connect(pid.control_output, nao.plant.get_actuation_input_port(nao.model))
     return LljHandles(pid=pid, desired_state=pid.desired_state_input)
@@ -145,11 +144,11 @@ def MakeStandingDiagram(world: WorldConfig, llj: LljConfig, push: PushConfig | N
         builder.Connect(pusher.get_output_port(), nao.plant.get_applied_spatial_force_input_port())
     if meshcat is not None:
         AddMeshcat(builder, nao, meshcat)
-    logs = _add_logs(builder, nao, sensors, {"desired_state": source.get_output_port()})
+    logs = add_logs(builder, nao, sensors, {"desired_state": source.get_output_port()})
     return StandingDiagram(builder.Build(), nao, sensors, llj_h, desired, logs)
 
 
-def _add_logs(builder, nao: NaoHandles, sensors: NaoSensors, extra: dict) -> dict:
+def add_logs(builder, nao: NaoHandles, sensors: NaoSensors, extra: dict) -> dict:
     ports = {
         "plant_state": nao.plant.get_state_output_port(),
         "estimated_state": sensors.estimated_state,
@@ -217,8 +216,7 @@ def joint_loop_equilibrium(loop: JointLoopDiagram):
     tau_g = plant.CalcGravityGeneralizedForces(plant_context)
     B = plant.MakeActuationMatrix()  # v = B u
     s_star = -np.linalg.lstsq(B, tau_g, rcond=None)[0]
-    pid_context = loop.pid.GetMyMutableContextFromRoot(context)
-    pid_context.SetContinuousState(s_star)
+    loop.pid.set_integral(context, s_star)
     return context
 
 

@@ -12,11 +12,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator, SimulatorConfig
 
-from drake_cpg.diagrams import MakeStandingDiagram, PushConfig, StandingDiagram
+from drake_cpg.diagrams import MakeStandingDiagram, PushConfig
 from drake_cpg.errors import InputError
 from drake_cpg.io import require_finite
 from drake_cpg.llj.pid import LljConfig
-from drake_cpg.nao.joints import MOTORS
+from drake_cpg.nao.joints import MOTORS, motor_velocity_limits
 from drake_cpg.nao.world import WorldConfig
 
 FALL_HEIGHT_M = 0.2  # torso origin below this: fallen
@@ -73,9 +73,10 @@ def fell(plant_state: np.ndarray) -> bool:
     return bool((height < FALL_HEIGHT_M).any() or (tilt > FALL_TILT_DEG).any())
 
 
-def simulate(built: StandingDiagram, scenario_duration: float, simulator: SimulatorConfig,
+def simulate(built, scenario_duration: float, simulator: SimulatorConfig,
              time_step: float, realtime: bool = False) -> tuple[RunLogs, float]:
-    """Runs a built diagram from its defaults; returns the logs and the wall time of AdvanceTo.
+    """Runs a built diagram (with .diagram and .logs) from its defaults; returns the logs and
+    the wall time of AdvanceTo.
     `realtime` paces the run at wall-clock speed, for a person watching Meshcat."""
     sim = Simulator(built.diagram)
     config = copy.copy(simulator)
@@ -125,8 +126,15 @@ def summarise(logs: RunLogs, duration: float, wall: float) -> dict:
         "foot_force_total_N": float(fsr_total[last].mean()),
         "max_joint_tracking_error_rad": float(tracking.max()),
         "worst_tracked_joint": MOTORS[int(tracking.max(axis=0).argmax())],
+        "max_velocity_ratio": max_velocity_ratio(logs),
         "realtime_factor": float(duration / wall) if wall > 0 else math.inf,
     }
+
+
+def max_velocity_ratio(logs: RunLogs) -> float:
+    """Largest |motor speed| / its limit over the run (the plant does not enforce the limits)."""
+    n = len(MOTORS)
+    return float((np.abs(logs["estimated_state"][:, n:]) / motor_velocity_limits()).max())
 
 
 def plot_stand(logs: RunLogs, path) -> None:

@@ -9,7 +9,7 @@ from pydrake.systems.primitives import Linearize
 
 from drake_cpg.diagrams import MakeJointLoopDiagram, joint_loop_equilibrium
 from drake_cpg.errors import InputError
-from drake_cpg.llj.pid import JointPid, JointPid_, LljConfig, PidGains, pid_torque, velocity_cut
+from drake_cpg.llj.pid import JointPid, LljConfig, PidGains, pid_torque
 from drake_cpg.nao.joints import MOTORS
 from drake_cpg.nao.world import motor_stand_pose
 from drake_cpg.stand import StandScenario
@@ -44,50 +44,56 @@ def test_pid_torque_and_saturation():
     assert u_sat == pytest.approx([1.7, -3.0])
 
 
-def test_velocity_cut_only_blocks_further_acceleration():
-    out = velocity_cut(np.array([1.0, -1.0, 1.0]), np.array([5.0, 5.0, 1.0]), np.full(3, 4.0))
-    assert out == pytest.approx([0.0, -1.0, 1.0])
+def _single_pid(mode, ki=5.0):
+    return JointPid([10.0], [1.0], [ki], [3.0], mode, 20.0)
 
 
-def _single_pid(mode):
-    return JointPid([10.0], [1.0], [5.0], [3.0], [6.0], mode, 20.0)
+def _fixed(pid, desired, estimated, s):
+    ctx = pid.CreateDefaultContext()
+    pid.desired_state_input.FixValue(ctx, desired)
+    pid.estimated_state_input.FixValue(ctx, estimated)
+    pid.set_integral(ctx, [s])
+    return ctx
 
 
 def test_anti_windup_bleeds_the_integral_when_saturated():
     pid = _single_pid("explicit")
-    ctx = pid.CreateDefaultContext()
-    pid.desired_state_input.FixValue(ctx, [1.0, 0.0])  # 10 N·m wanted, 3 N·m available
-    pid.estimated_state_input.FixValue(ctx, [0.0, 0.0])
-    ctx.SetContinuousState([2.0])
-    # ṡ = ki·e + k_aw·(u_sat − u) = 5 + 20·(3 − 12) < 0: the integral unwinds.
+    # 10 N·m wanted, 3 N·m available: ṡ = ki·e + k_aw·(u_sat − u) = 5 + 20·(3 − 12) < 0.
+    ctx = _fixed(pid, [1.0, 0.0], [0.0, 0.0], 2.0)
     assert pid.EvalTimeDerivatives(ctx).CopyToVector()[0] == pytest.approx(5.0 - 180.0)
     assert pid.control_output.Eval(ctx)[0] == pytest.approx(3.0)
-    # Not saturated: a plain integrator.
-    pid.desired_state_input.FixValue(ctx, [0.01, 0.0])
-    ctx.SetContinuousState([0.0])
+    # Not saturated: a plain integrator, and the full PID torque out.
+    ctx = _fixed(pid, [0.01, 0.2], [0.0, 0.0], 0.1)
     assert pid.EvalTimeDerivatives(ctx).CopyToVector()[0] == pytest.approx(0.05)
+    assert pid.control_output.Eval(ctx)[0] == pytest.approx(0.1 + 0.2 + 0.1)
 
 
 def test_implicit_mode_outputs_only_the_integral():
     pid = _single_pid("implicit_pd")
-    ctx = pid.CreateDefaultContext()
-    pid.desired_state_input.FixValue(ctx, [0.5, 0.0])
-    pid.estimated_state_input.FixValue(ctx, [0.0, 0.0])
-    ctx.SetContinuousState([0.7])
-    assert pid.control_output.Eval(ctx)[0] == pytest.approx(0.7)
-    ctx.SetContinuousState([7.0])
-    assert pid.control_output.Eval(ctx)[0] == pytest.approx(3.0)
+    assert pid.control_output.Eval(_fixed(pid, [0.5, 0.0], [0.0, 0.0], 0.7))[0] == \
+        pytest.approx(0.7)
+    assert pid.control_output.Eval(_fixed(pid, [0.5, 0.0], [0.0, 0.0], 7.0))[0] == \
+        pytest.approx(3.0)
+
+
+def test_no_integral_without_integral_gain():
+    pid = _single_pid("explicit", ki=0.0)
+    ctx = _fixed(pid, [1.0, 0.0], [0.0, 0.0], 0.0)
+    assert pid.EvalTimeDerivatives(ctx).CopyToVector()[0] == 0.0
 
 
 def test_scalar_conversion_keeps_everything():
-    pid = _single_pid("explicit")
-    ad = pid.ToAutoDiffXd()
-    assert isinstance(ad, JointPid_[AutoDiffXd])
+    ad = _single_pid("explicit").ToAutoDiffXd()
     ctx = ad.CreateDefaultContext()
-    ad.desired_state_input.FixValue(ctx, [AutoDiffXd(1.0), AutoDiffXd(0.0)])
-    ad.estimated_state_input.FixValue(ctx, [AutoDiffXd(0.0), AutoDiffXd(0.0)])
+    ad.GetInputPort("desired_state").FixValue(ctx, [AutoDiffXd(1.0), AutoDiffXd(0.0)])
+    ad.GetInputPort("estimated_state").FixValue(ctx, [AutoDiffXd(0.0), AutoDiffXd(0.0)])
     ctx.SetContinuousState([AutoDiffXd(2.0)])
     assert ad.EvalTimeDerivatives(ctx).CopyToVector()[0].value() == pytest.approx(-175.0)
+
+
+def test_mismatched_sizes_are_refused():
+    with pytest.raises(InputError, match="one entry per motor"):
+        JointPid([1.0, 2.0], [1.0], [1.0], [1.0])
 
 
 def test_knee_step_response():

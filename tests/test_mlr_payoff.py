@@ -39,7 +39,12 @@ def test_stumbling_costs_smoothness():
     t, xy, gyro, f = _trial()
     f = f.copy()
     f[::25] = 0.0  # the feet leave the ground now and then: impacts
-    assert payoff(t, xy, gyro, f, PathSpec(speed=0.2), W)["smoothness"] < 0.5
+    stumbling = payoff(t, xy, gyro, f, PathSpec(speed=0.2), W)["smoothness"]
+    config = PayoffConfig()
+    rate = W / (t[1] - t[0]) / W  # one body weight lost and regained within a sample
+    rho = np.sqrt(2 * rate**2 / 25)  # two such jumps every 25 samples
+    assert stumbling == pytest.approx(np.exp(-rho / config.force_rate_ref), rel=0.05)
+    assert stumbling < 0.7
 
 
 def test_fall_is_penalised_and_scored_before_the_fall():

@@ -11,7 +11,9 @@ Two ways to run it, chosen by measurement (docs/llj.md):
   feed-forward torque. SAP clamps the sum to the motors' effort limits.
 - "explicit": this system outputs the whole saturated PID torque. Used on continuous plants
   (linearisation, stability analysis) and wherever the loop must be one differentiable system.
-In both, a motor already past its velocity limit gets no torque that would speed it up further.
+The PID is a diagram of Drake's C++ primitives: it adds no Python to the simulation loop.
+Torque limits are enforced; the motors' velocity limits are not (Drake's joints do not limit
+speed): runs report the largest joint speed as a fraction of its limit instead.
 """
 
 # No `from __future__ import annotations` here: yaml_load_typed reads the dataclasses' field
@@ -21,9 +23,14 @@ In both, a motor already past its velocity limit gets no torque that would speed
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.autodiffutils import AutoDiffXd
-from pydrake.systems.framework import LeafSystem_
-from pydrake.systems.scalar_conversion import TemplateSystem
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import (
+    Demultiplexer,
+    Integrator,
+    MatrixGain,
+    Multiplexer,
+    Saturation,
+)
 
 from drake_cpg.errors import InputError
 from drake_cpg.io import require_finite
@@ -79,94 +86,76 @@ class LljConfig:
         return self.arms
 
 
-def saturate(u, limit):
-    """clip(u, −limit, limit); minimum/maximum are several times faster than np.clip on
-    25-vectors and work on AutoDiffXd arrays too."""
-    return np.minimum(np.maximum(u, -limit), limit)
-
-
 def pid_torque(e, edot, s, kp, kd, tau_max):
-    """Unsaturated and saturated PID torque (N·m) for errors e (rad), ė (rad/s), integral s."""
+    """Unsaturated and saturated PID torque (N·m) for errors e (rad), ė (rad/s), integral s:
+    the formula the JointPid diagram computes, for tests and analysis."""
     u = kp * e + kd * edot + s
-    return u, saturate(u, tau_max)
+    return u, np.minimum(np.maximum(u, -tau_max), tau_max)
 
 
-def velocity_cut(u, v, v_max):
-    """Zeroes torque that would further accelerate a motor already past its velocity limit."""
-    return np.where((np.abs(v) > v_max) & (u * v > 0), 0.0 * u, u)
+class JointPid(Diagram):
+    """One PID per motor (n motors, MOTORS order on the NAO), built from Drake's C++ primitives
+    (Multiplexer, MatrixGain, Saturation, Integrator), so it costs nothing in Python, converts
+    to AutoDiffXd and linearises.
 
+    Input  desired_state (2n): desired angles (rad) then desired rates (rad/s).
+    Input  estimated_state (2n): encoder angles (rad) then rates (rad/s).
+    Output control (n, N·m): "explicit": the saturated PID torque; "implicit_pd": the
+           integral torque s only (the plant adds its implicit P and D and clamps the sum).
+    State  s (n, N·m): the integral torque, in the subsystem named "integral".
+    """
 
-@TemplateSystem.define("JointPid_", T_list=(float, AutoDiffXd))
-def JointPid_(T):
-    class Impl(LeafSystem_[T]):
-        """One PID per motor (n motors, MOTORS order on the NAO).
+    def __init__(self, kp, kd, ki, effort_limits, mode: str = "implicit_pd",
+                 anti_windup_rate: float = 20.0):
+        super().__init__()
+        if mode not in MODES:
+            raise InputError(f"JointPid mode must be one of {MODES}, got {mode!r}")
+        kp, kd, ki, tau = (np.asarray(a, dtype=float).ravel() for a in (kp, kd, ki,
+                                                                          effort_limits))
+        n = kp.size
+        if any(a.size != n for a in (kd, ki, tau)):
+            raise InputError("JointPid gains and limits must all have one entry per motor")
+        self.mode, self.num_motors = mode, n
+        k_aw = float(anti_windup_rate) * (ki > 0)
+        eye, zero = np.eye(n), np.zeros((n, n))
+        b = DiagramBuilder()
+        # z = [q_d, v_d, q, v, s]
+        mux = b.AddNamedSystem("stack", Multiplexer([2 * n, 2 * n, n]))
+        # [ki·e ; u] with e = q_d − q, ė = v_d − v, u = kp·e + kd·ė + s
+        terms = b.AddNamedSystem("pid_terms", MatrixGain(np.block([
+            [np.diag(ki), zero, -np.diag(ki), zero, zero],
+            [np.diag(kp), np.diag(kd), -np.diag(kp), -np.diag(kd), eye]])))
+        split = b.AddNamedSystem("split", Demultiplexer([n, n]))
+        saturation = b.AddNamedSystem("saturation", Saturation(-tau, tau))
+        # ṡ = ki·e + k_aw·(u_sat − u)
+        windup = b.AddNamedSystem("windup_stack", Multiplexer([n, n, n]))
+        rate = b.AddNamedSystem("integral_rate", MatrixGain(np.hstack([
+            eye, -np.diag(k_aw), np.diag(k_aw)])))
+        integral = b.AddNamedSystem("integral", Integrator(n))
+        b.Connect(mux.get_output_port(), terms.get_input_port())
+        b.Connect(terms.get_output_port(), split.get_input_port())
+        b.Connect(split.get_output_port(1), saturation.get_input_port())
+        b.Connect(split.get_output_port(0), windup.get_input_port(0))
+        b.Connect(split.get_output_port(1), windup.get_input_port(1))
+        b.Connect(saturation.get_output_port(), windup.get_input_port(2))
+        b.Connect(windup.get_output_port(), rate.get_input_port())
+        b.Connect(rate.get_output_port(), integral.get_input_port())
+        b.Connect(integral.get_output_port(), mux.get_input_port(2))
+        b.ExportInput(mux.get_input_port(0), "desired_state")
+        b.ExportInput(mux.get_input_port(1), "estimated_state")
+        if mode == "explicit":
+            b.ExportOutput(saturation.get_output_port(), "control")
+        else:
+            clamp = b.AddNamedSystem("integral_clamp", Saturation(-tau, tau))
+            b.Connect(integral.get_output_port(), clamp.get_input_port())
+            b.ExportOutput(clamp.get_output_port(), "control")
+        b.BuildInto(self)
+        self.integral = integral
+        self.desired_state_input = self.GetInputPort("desired_state")
+        self.estimated_state_input = self.GetInputPort("estimated_state")
+        self.control_output = self.GetOutputPort("control")
 
-        Input  desired_state (2n): desired angles (rad) then desired rates (rad/s).
-        Input  estimated_state (2n): encoder angles (rad) then rates (rad/s).
-        Output control (n, N·m): "explicit": the saturated PID torque; "implicit_pd": the
-               integral torque s only (the plant adds its implicit P and D and clamps the sum).
-        State  s (n, N·m): the integral torque.
-        """
-
-        def _construct(self, kp, kd, ki, effort_limits, velocity_limits, mode="implicit_pd",
-                       anti_windup_rate=20.0, converter=None):
-            super().__init__(converter)
-            if mode not in MODES:
-                raise InputError(f"JointPid mode must be one of {MODES}, got {mode!r}")
-            arrays = [np.asarray(a, dtype=float).ravel()
-                      for a in (kp, kd, ki, effort_limits, velocity_limits)]
-            n = arrays[0].size
-            if any(a.size != n for a in arrays):
-                raise InputError("JointPid gains and limits must all have one entry per motor")
-            self._kp, self._kd, self._ki, self._tau_max, self._v_max = arrays
-            self._mode = mode
-            self._k_aw = float(anti_windup_rate) * (self._ki > 0)
-            self._n = n
-            self.desired_state_input = self.DeclareVectorInputPort("desired_state", 2 * n)
-            self.estimated_state_input = self.DeclareVectorInputPort("estimated_state", 2 * n)
-            self.DeclareContinuousState(n)
-            self.control_output = self.DeclareVectorOutputPort(
-                "control", n, self.CalcControl,
-                {self.all_input_ports_ticket(), self.all_state_ticket()})
-
-        def _construct_copy(self, other, converter=None):
-            Impl._construct(self, other._kp, other._kd, other._ki, other._tau_max, other._v_max,
-                            other._mode, 0.0, converter=converter)
-            self._k_aw = other._k_aw
-
-        @property
-        def num_motors(self) -> int:
-            return self._n
-
-        @property
-        def mode(self) -> str:
-            return self._mode
-
-        def _terms(self, context):
-            """Position error, integral, joint rates, PID torque and its saturation."""
-            n = self._n
-            xd = self.desired_state_input.Eval(context)
-            x = self.estimated_state_input.Eval(context)
-            s = context.get_continuous_state_vector().CopyToVector()
-            e = xd[:n] - x[:n]
-            u, u_sat = pid_torque(e, xd[n:] - x[n:], s, self._kp, self._kd, self._tau_max)
-            return e, s, x[n:], u, u_sat
-
-        def DoCalcTimeDerivatives(self, context, derivatives):
-            e, _, _, u, u_sat = self._terms(context)
-            derivatives.get_mutable_vector().SetFromVector(
-                self._ki * e + self._k_aw * (u_sat - u))
-
-        def CalcControl(self, context, output):
-            if self._mode == "explicit":
-                _, _, v, _, out = self._terms(context)
-            else:  # the plant adds P and D; only the integral is ours
-                v = self.estimated_state_input.Eval(context)[self._n:]
-                out = saturate(context.get_continuous_state_vector().CopyToVector(),
-                               self._tau_max)
-            output.SetFromVector(velocity_cut(out, v, self._v_max))
-
-    return Impl
-
-
-JointPid = JointPid_[None]
+    def set_integral(self, root_context, s) -> None:
+        """Sets the integral torque s (N·m) in a context of the diagram that holds this PID."""
+        self.integral.set_integral_value(self.integral.GetMyMutableContextFromRoot(root_context),
+                                         np.asarray(s, dtype=float))

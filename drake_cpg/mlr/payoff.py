@@ -31,8 +31,10 @@ class PayoffConfig:
     w_smoothness: float = 0.2
     w_precision: float = 0.4
     w_speed: float = 0.4
-    gyro_ref: float = 0.5  # rad/s
-    force_rate_ref: float = 20.0  # 1/s (body weights per second)
+    # Scales at which a term has fallen to 1/e; the CPG walk measures about ω_rms 0.5 rad/s
+    # and ρ 40 1/s at 100 Hz sampling.
+    gyro_ref: float = 1.0  # rad/s
+    force_rate_ref: float = 60.0  # 1/s (body weights per second)
     lateral_ref: float = 0.05  # m
     fall_penalty: float = 1.0
 

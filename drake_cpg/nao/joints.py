@@ -65,3 +65,11 @@ def facts() -> dict:
 
 def joint_facts() -> dict[str, dict]:
     return {j["name"]: j for j in facts()["joints"]}
+
+
+def motor_velocity_limits():
+    """(25,) velocity limits (rad/s) of the motors, MOTORS order."""
+    import numpy as np
+
+    by_name = joint_facts()
+    return np.array([by_name[m]["velocity_rad_s"] for m in MOTORS])

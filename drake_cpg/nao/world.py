@@ -33,7 +33,16 @@ from pydrake.multibody.tree import ModelInstanceIndex, PdControllerGains
 
 from drake_cpg.errors import InputError
 from drake_cpg.io import require_finite
-from drake_cpg.nao.joints import COUPLED_JOINT, FEET, JOINTS, MOTORS, SOLES, TORSO, model_path
+from drake_cpg.nao.joints import (
+    COUPLED_JOINT,
+    COUPLED_TO,
+    FEET,
+    JOINTS,
+    MOTORS,
+    SOLES,
+    TORSO,
+    model_path,
+)
 
 GRAVITY = 9.81  # m/s²
 
@@ -133,7 +142,7 @@ def AddNao(builder, config: WorldConfig | None = None, *,
                 PdControllerGains(p=float(kp[i]), d=float(kd[i])))
     plant.Finalize()
     _set_foot_friction(plant, scene_graph, model, config.friction)
-    _set_default_stance(plant, model, floating=weld_torso is None)
+    set_default_stance(plant, model, stand_positions(), floating=weld_torso is None)
     return NaoHandles(plant, scene_graph, model, config)
 
 
@@ -187,9 +196,12 @@ def motor_stand_pose() -> np.ndarray:
     return np.array([pose[m] for m in MOTORS])
 
 
-def _set_default_stance(plant: MultibodyPlant, model, floating: bool) -> None:
-    """Default joint angles = STAND_POSE; a free torso placed upright with the soles on z = 0."""
-    for name, q in stand_positions().items():
+def set_default_stance(plant: MultibodyPlant, model, angles: dict[str, float],
+                       floating: bool = True) -> None:
+    """Default joint angles (rad, by joint name; RHipYawPitch follows LHipYawPitch) and, for a
+    free torso, an upright torso placed so that the lower sole touches the ground."""
+    angles = {**angles, COUPLED_JOINT: angles.get(COUPLED_TO, angles.get(COUPLED_JOINT, 0.0))}
+    for name, q in angles.items():
         if plant.HasJointNamed(name, model):
             plant.GetJointByName(name, model).set_default_angle(q)
     if not floating:
@@ -204,4 +216,4 @@ def _set_default_stance(plant: MultibodyPlant, model, floating: bool) -> None:
 
 
 __all__ = ["AddNao", "NaoHandles", "WorldConfig", "STAND_POSE", "stand_positions",
-           "motor_stand_pose", "FEET", "GRAVITY"]
+           "motor_stand_pose", "set_default_stance", "FEET", "GRAVITY"]

@@ -1,0 +1,265 @@
+"""Learner-CPG neural networks (LCPGNN): topology as data, and its running-mode dynamics.
+
+A *network* produces one output trajectory: neuron 0 is its rhythm (ratio 1, phase bias 0),
+every other neuron i runs at R_i times the basic frequency omega_0 and is phase-locked to
+neuron 0 with bias phi_i. A *network set* couples the rhythms of several networks so that
+several joints share one rhythm with given phase offsets (left/right anti-phase, arms
+anti-phase to legs), in the style of FARMS' gait networks. Oscillator model after
+
+  L. Righetti, A. J. Ijspeert, "Programmable central pattern generators: an application to
+  biped locomotion control", Proc. IEEE ICRA 2006, pp. 1585-1590.
+  doi:10.1109/ROBOT.2006.1641933
+
+with one change: the phase couplings act along the cycle (they rotate (x, y)), so they set
+phases without pulling the radius, and the locked cycle is exactly
+x_i = sqrt(mu) cos(R_i theta_0 - phi_i). Running-mode equations, per neuron i of network j:
+
+    omega_i = R_i omega_0
+    v_i = tau sin(R_i theta_0j - theta_i - phi_i)                       (i not a rhythm)
+    v_0j = tau sum_c w_c sin(theta_0,src(c) - theta_0j - psi_c)          (couplings c into j)
+    x_i' = gamma (mu - r_i^2) x_i - (omega_i + v_i) y_i
+    y_i' = gamma (mu - r_i^2) y_i + (omega_i + v_i) x_i
+    Q_j = offset_j + s_j sum_i alpha_i x_i / sqrt(mu)
+
+The state of a set with K neurons in total is [x_0..x_{K-1}, y_0..y_{K-1}] (blocks `X`, `Y`
+of `drake_cpg.cpg.oneuron`); neurons are numbered network by network, in file order.
+"""
+
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from drake_cpg.cpg.oneuron import hopf_rhs, phase, phase_error
+from drake_cpg.errors import InputError
+
+SCHEMA_VERSION = 1
+MAX_NEURONS = 4096  # refuse absurd files before allocating anything for them
+
+
+@dataclass
+class Neuron:
+    """One o-neuron of a network, as learned."""
+
+    ratio: float = 1.0  # R_i = omega_i / omega_0 (1): integers for a two-stage network
+    amplitude: float = 0.0  # alpha_i (output units, e.g. rad)
+    phase: float = 0.0  # phi_i, phase bias relative to the network's neuron 0 (rad)
+
+
+@dataclass
+class OutputNetwork:
+    """The neurons producing one output trajectory (one joint)."""
+
+    name: str = ""  # output name, e.g. the CSV column or joint name
+    offset: float = 0.0  # constant added to the output (output units)
+    neurons: list[Neuron] = field(default_factory=list)
+
+
+@dataclass
+class Coupling:
+    """Phase coupling from the rhythm of network `source` to that of network `target`."""
+
+    source: int = 0  # index into LcpgnnSet.networks
+    target: int = 0  # index into LcpgnnSet.networks
+    phase_offset: float = 0.0  # psi: target's rhythm locks to source's phase minus psi (rad)
+    weight: float = 1.0  # multiplies the coupling strength tau (1)
+
+
+@dataclass
+class OscillatorConfig:
+    """Constants shared by every o-neuron of a set."""
+
+    gamma: float = 8.0  # radial convergence gain (1/s); radial rate is 2 gamma mu
+    mu: float = 1.0  # squared limit-cycle radius (1)
+    coupling: float = 5.0  # tau, phase-coupling strength (rad/s)
+
+
+@dataclass
+class LcpgnnSet:
+    """A learned set of networks sharing one rhythm: what `learn` writes, `analyze-cpg` reads."""
+
+    schema_version: int = SCHEMA_VERSION  # file format version
+    method: str = "two-stage"  # how it was learned: "two-stage", "pcpg" or "manual"
+    frequency: float = 2 * math.pi  # omega_0, basic frequency (rad/s)
+    oscillator: OscillatorConfig = field(default_factory=OscillatorConfig)
+    networks: list[OutputNetwork] = field(default_factory=list)
+    couplings: list[Coupling] = field(default_factory=list)
+    # Learning figures (e.g. relative_rms_error), informative only.
+    metrics: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def names(self) -> list[str]:
+        return [n.name for n in self.networks]
+
+
+def _finite(name: str, value: float) -> float:
+    v = float(value)
+    if not math.isfinite(v):
+        raise InputError(f"{name} must be finite, got {value!r}")
+    return v
+
+
+def validate(net: LcpgnnSet) -> LcpgnnSet:
+    """Checks a set for everything the dynamics rely on; raises InputError naming the field."""
+    if net.schema_version != SCHEMA_VERSION:
+        raise InputError(f"unsupported schema_version {net.schema_version} "
+                         f"(this version reads {SCHEMA_VERSION})")
+    if net.method not in ("two-stage", "pcpg", "manual"):
+        raise InputError(f"unknown method {net.method!r}")
+    if not _finite("frequency", net.frequency) > 0:
+        raise InputError(f"frequency must be > 0 rad/s, got {net.frequency:g}")
+    osc = net.oscillator
+    for key in ("gamma", "mu", "coupling"):
+        if not _finite(f"oscillator.{key}", getattr(osc, key)) > 0:
+            raise InputError(f"oscillator.{key} must be > 0, got {getattr(osc, key):g}")
+    if not net.networks:
+        raise InputError("the set has no networks")
+    total = sum(len(n.neurons) for n in net.networks)
+    if total > MAX_NEURONS:
+        raise InputError(f"{total} neurons exceed the limit of {MAX_NEURONS}")
+    for j, n in enumerate(net.networks):
+        where = f"networks[{j}] ({n.name!r})"
+        if not n.neurons:
+            raise InputError(f"{where} has no neurons")
+        _finite(f"{where}.offset", n.offset)
+        for i, u in enumerate(n.neurons):
+            if not _finite(f"{where}.neurons[{i}].ratio", u.ratio) > 0:
+                raise InputError(f"{where}.neurons[{i}].ratio must be > 0, got {u.ratio:g}")
+            _finite(f"{where}.neurons[{i}].amplitude", u.amplitude)
+            _finite(f"{where}.neurons[{i}].phase", u.phase)
+        if n.neurons[0].ratio != 1.0 or n.neurons[0].phase != 0.0:
+            raise InputError(f"{where}.neurons[0] is the rhythm: it needs ratio 1 and phase 0")
+    for c, cp in enumerate(net.couplings):
+        for key in ("source", "target"):
+            if not 0 <= getattr(cp, key) < len(net.networks):
+                raise InputError(f"couplings[{c}].{key} = {getattr(cp, key)} is not a network")
+        if cp.source == cp.target:
+            raise InputError(f"couplings[{c}] couples network {cp.source} to itself")
+        _finite(f"couplings[{c}].phase_offset", cp.phase_offset)
+        if not _finite(f"couplings[{c}].weight", cp.weight) > 0:
+            raise InputError(f"couplings[{c}].weight must be > 0, got {cp.weight:g}")
+    return net
+
+
+@dataclass
+class NetworkArrays:
+    """The fixed structure of a set as index arrays and matrices, for vectorised dynamics."""
+
+    ratio: np.ndarray  # (K,) R_i
+    rhythm_of: np.ndarray  # (K,) index of the rhythm neuron of each neuron's network
+    membership: np.ndarray  # (M, K) 1 where neuron k belongs to network j
+    coupling_source: np.ndarray  # (C,) rhythm neuron index of each coupling's source
+    coupling_target: np.ndarray  # (C,) rhythm neuron index of each coupling's target
+    coupling_matrix: np.ndarray  # (K, C) weight w_c at [target rhythm, c]
+    # Parameters (the systems copy these into the Context):
+    amplitude: np.ndarray  # (K,) alpha_i
+    bias: np.ndarray  # (K,) phi_i (rad)
+    offset: np.ndarray  # (M,) offsets
+    phase_offset: np.ndarray  # (C,) psi_c (rad)
+
+    @property
+    def num_neurons(self) -> int:
+        return len(self.ratio)
+
+    @property
+    def num_outputs(self) -> int:
+        return self.membership.shape[0]
+
+
+def arrays(net: LcpgnnSet) -> NetworkArrays:
+    sizes = [len(n.neurons) for n in net.networks]
+    starts = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)
+    owner = np.repeat(np.arange(len(sizes)), sizes)
+    neurons = [u for n in net.networks for u in n.neurons]
+    K, M, C = len(neurons), len(sizes), len(net.couplings)
+    membership = np.zeros((M, K))
+    membership[owner, np.arange(K)] = 1.0
+    src = np.array([starts[c.source] for c in net.couplings], dtype=int)
+    tgt = np.array([starts[c.target] for c in net.couplings], dtype=int)
+    coupling_matrix = np.zeros((K, C))
+    coupling_matrix[tgt, np.arange(C)] = [c.weight for c in net.couplings]
+    return NetworkArrays(
+        ratio=np.array([u.ratio for u in neurons]),
+        rhythm_of=starts[owner],
+        membership=membership,
+        coupling_source=src,
+        coupling_target=tgt,
+        coupling_matrix=coupling_matrix,
+        amplitude=np.array([u.amplitude for u in neurons]),
+        bias=np.array([u.phase for u in neurons]),
+        offset=np.array([n.offset for n in net.networks]),
+        phase_offset=np.array([c.phase_offset for c in net.couplings]),
+    )
+
+
+def network_rhs(x, y, omega0, a: NetworkArrays, bias, phase_offset, osc: OscillatorConfig):
+    """(x', y') of a running network set at basic frequency omega0 (rad/s)."""
+    theta = phase(x, y)
+    v = osc.coupling * phase_error(theta[a.rhythm_of], theta, a.ratio, bias)
+    if len(phase_offset):
+        pull = np.sin(theta[a.coupling_source] - theta[a.coupling_target] - phase_offset)
+        v = v + osc.coupling * (a.coupling_matrix @ pull)
+    return hopf_rhs(x, y, a.ratio * omega0 + v, osc.gamma, osc.mu)
+
+
+def network_output(x, amplitude, a: NetworkArrays, scale, offset, mu):
+    """Q_j = offset_j + s_j sum_i alpha_i x_i / sqrt(mu), for every network j."""
+    return offset + scale * (a.membership @ (amplitude * x)) / math.sqrt(mu)
+
+
+def locked_state(net: LcpgnnSet, theta0: float = 0.0) -> np.ndarray:
+    """[x, y] on the locked cycle with the root rhythm at phase theta0 (rad)."""
+    rhythm = {0: theta0}
+    pending = list(net.couplings)
+    while pending:  # follow couplings outwards from network 0 (a tree or any order of edges)
+        progress = [c for c in pending if c.source in rhythm and c.target not in rhythm]
+        if not progress:
+            break
+        for c in progress:
+            rhythm.setdefault(c.target, rhythm[c.source] - c.phase_offset)
+        pending = [c for c in pending if c.target not in rhythm]
+    theta = np.array([u.ratio * rhythm.get(j, theta0) - u.phase
+                      for j, n in enumerate(net.networks) for u in n.neurons])
+    r = math.sqrt(net.oscillator.mu)
+    return np.concatenate([r * np.cos(theta), r * np.sin(theta)])
+
+
+# --- builders for common motifs -------------------------------------------------------------
+
+def network_set(frequency: float, networks: list[OutputNetwork],
+                phase_offsets: list[float] | None = None, method: str = "manual",
+                oscillator: OscillatorConfig | None = None) -> LcpgnnSet:
+    """A set whose network j > 0 follows network 0's rhythm delayed by phase_offsets[j] (rad)."""
+    offsets = phase_offsets if phase_offsets is not None else [0.0] * len(networks)
+    if len(offsets) != len(networks):
+        raise InputError(f"{len(offsets)} phase offsets for {len(networks)} networks")
+    couplings = [Coupling(source=0, target=j, phase_offset=float(offsets[j]) - float(offsets[0]))
+                 for j in range(1, len(networks))]
+    return validate(LcpgnnSet(method=method, frequency=float(frequency),
+                              oscillator=oscillator or OscillatorConfig(),
+                              networks=networks, couplings=couplings))
+
+
+def renamed(network: OutputNetwork, name: str, sign: float = 1.0) -> OutputNetwork:
+    """A copy of `network` under a new name; sign -1 mirrors the trajectory about zero
+    (e.g. a roll joint on the other side)."""
+    return OutputNetwork(name=name, offset=sign * network.offset,
+                         neurons=[Neuron(u.ratio, sign * u.amplitude, u.phase)
+                                  for u in network.neurons])
+
+
+def bilateral_set(frequency: float, left_legs: list[OutputNetwork],
+                  left_arms: list[OutputNetwork] = (), mirror_name=None,
+                  mirror_sign: dict[str, float] | None = None, method: str = "manual",
+                  oscillator: OscillatorConfig | None = None) -> LcpgnnSet:
+    """The walking motif: right limbs half a cycle after the left, arms in anti-phase to the
+    leg on their side. `mirror_name` maps a left name to the right one (default: a leading
+    "L" becomes "R", NAO's convention); `mirror_sign` flips joints whose axes mirror."""
+    mirror_name = mirror_name or (lambda s: "R" + s[1:] if s.startswith("L") else s + "_right")
+    signs = mirror_sign or {}
+    left = list(left_legs) + list(left_arms)
+    right = [renamed(n, mirror_name(n.name), signs.get(n.name, 1.0)) for n in left]
+    legs, arms = len(left_legs), len(left_arms)
+    offsets = [0.0] * legs + [math.pi] * arms + [math.pi] * legs + [0.0] * arms
+    return network_set(frequency, left + right, offsets, method=method, oscillator=oscillator)

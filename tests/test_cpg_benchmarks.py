@@ -1,0 +1,15 @@
+"""The CPG section of `make bench`, in its quick form."""
+
+import math
+
+from drake_cpg.cpg.benchmarks import sections
+
+
+def test_quick_sections_have_rows_and_figures():
+    targets, comparison = sections(quick=True)
+    assert len(targets.rows) == 5 and len(comparison.rows) == 2
+    f = comparison.figures
+    assert f["two_stage_periods_to_1pct_sine"] < 12
+    assert math.isnan(f["pcpg_periods_to_1pct_sine"])  # 4 periods are too few for PCPG
+    assert targets.figures["sine_frequency_error"] < 1e-3
+    assert "| sine |" in comparison.markdown()

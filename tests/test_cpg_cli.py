@@ -1,0 +1,109 @@
+"""`drake-cpg learn` and `drake-cpg analyze-cpg`: results, JSON, and every refused input."""
+
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+# The real entry point (drake_cpg.cli.main, its error handling included), with only the
+# subcommands under test registered, so these tests do not depend on the others.
+SCRIPT = ("import sys, drake_cpg.cli as c; c.SUBCOMMANDS = ('learn', 'analyze_cpg'); "
+          "sys.exit(c.main(sys.argv[1:]))")
+
+
+def cli(*args, cwd=None):
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    return subprocess.run([sys.executable, "-c", SCRIPT, *map(str, args)], capture_output=True,
+                          text=True, cwd=cwd, env=env, timeout=300)
+
+
+def write_csv(path, header="time,hip,knee", rows=None, duration=6.0):
+    if rows is None:
+        t = np.arange(0, duration, 0.01)
+        w = 2 * math.pi * 1.3 * t
+        rows = [f"{a:.4f},{0.3 * math.sin(b):.6f},{0.1 + 0.2 * math.sin(2 * b):.6f}"
+                for a, b in zip(t, w, strict=True)]
+    path.write_text(header + "\n" + "\n".join(rows) + "\n")
+    return path
+
+
+def test_learn_two_stage_json_plot_and_analyze(tmp_path):
+    csv = write_csv(tmp_path / "s.csv")
+    net, png = tmp_path / "net.yaml", tmp_path / "p.png"
+    r = cli("learn", "--signal", csv, "--out", net, "--plot", png, "--json")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout.strip().splitlines()[-1])
+    for key in ("method", "frequency_hz", "relative_rms_error", "columns", "periods_to_1pct",
+                "learn_wall_s"):
+        assert key in out
+    assert out["method"] == "two-stage"
+    assert out["frequency_hz"] == pytest.approx(1.3, rel=1e-3)
+    assert set(out["columns"]) == {"hip", "knee"}
+    assert out["relative_rms_error"] < 0.01 and out["periods_to_1pct"] is not None
+    assert net.is_file() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    a = cli("analyze-cpg", net, "--json")
+    assert a.returncode == 0, a.stderr
+    res = json.loads(a.stdout.strip().splitlines()[-1])
+    assert res["stable"] and res["period_s"] == pytest.approx(1 / 1.3, rel=1e-3)
+    assert res["max_nontrivial_modulus"] < 1.0
+    assert res["linearization"]["A_shape"] == [res["states"], res["states"]]
+
+
+def test_learn_pcpg_one_column(tmp_path):
+    csv = write_csv(tmp_path / "s.csv")
+    r = cli("learn", "--signal", csv, "--column", "hip", "--method", "pcpg", "--neurons", "2",
+            "--max-periods", "3", "--json")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout.strip().splitlines()[-1])
+    assert out["method"] == "pcpg" and list(out["columns"]) == ["hip"]
+    assert out["periods_to_1pct"] is None  # 3 periods are far too few for PCPG
+
+
+def _rows(values, times=None):
+    times = times if times is not None else [f"{0.01 * i:.2f}" for i in range(len(values))]
+    return [f"{t},{v}" for t, v in zip(times, values, strict=True)]
+
+
+SINE = [f"{math.sin(2 * math.pi * 1.3 * 0.01 * i):.5f}" for i in range(600)]
+
+
+@pytest.mark.parametrize("name, rows, extra, message", [
+    ("nan", _rows(SINE[:300] + ["nan"] + SINE[301:]), [], "NaN or inf"),
+    ("inf", _rows(SINE[:300] + ["inf"] + SINE[301:]), [], "NaN or inf"),
+    ("text", _rows(SINE[:300] + ["abc"] + SINE[301:]), [], "not a number"),
+    ("time", _rows(SINE, [f"{0.01 * i:.2f}" for i in range(599)] + ["1.00"]), [],
+     "strictly increasing"),
+    ("short", _rows(SINE[:100]), [], "fewer than two periods"),
+    ("constant", _rows(["0.5"] * 600), [], "constant"),
+    ("ramp", _rows([f"{0.001 * i}" for i in range(600)]), [], "does not oscillate"),
+    ("column", _rows(SINE), ["--column", "knee"], "unknown column 'knee'"),
+    ("missing", None, [], "not found"),
+    ("neurons", _rows(SINE), ["--neurons", "-3"], "--neurons"),
+    ("periods", _rows(SINE), ["--max-periods", "nan"], "--max-periods"),
+])
+def test_bad_input_is_refused_cleanly(tmp_path, name, rows, extra, message):
+    csv = tmp_path / f"{name}.csv"
+    if rows is not None:
+        write_csv(csv, header="time,hip", rows=rows)
+    net, png = tmp_path / "net.yaml", tmp_path / "p.png"
+    r = cli("learn", "--signal", csv, "--out", net, "--plot", png, *extra)
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("drake-cpg learn: error: ")
+    assert message in lines[0] and "Traceback" not in r.stderr
+    assert not net.exists() and not png.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ([csv.name] if rows else [])
+
+
+def test_analyze_refuses_untrusted_file(tmp_path):
+    bad = tmp_path / "net.yaml"
+    bad.write_text("schema_version: 1\nnetworks: !!python/object/apply:os.system [ls]\n")
+    r = cli("analyze-cpg", bad)
+    assert r.returncode == 2
+    assert len(r.stderr.strip().splitlines()) == 1 and "not a valid" in r.stderr
+    r = cli("analyze-cpg", tmp_path / "none.yaml")
+    assert r.returncode == 2 and "not found" in r.stderr

@@ -1,0 +1,133 @@
+"""The LCPGNN Drake systems: ports, scalar conversion, Floquet analysis, perturbations."""
+
+import math
+
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.primitives import FirstOrderTaylorApproximation, Linearize
+
+from drake_cpg.cpg import analysis, learning, pcpg, train
+from drake_cpg.cpg import network as nw
+from drake_cpg.cpg.signals import make_signal
+from drake_cpg.cpg.systems import FrequencyLearner, HarmonicLearner, LcpgnnSystem, PcpgLearner
+
+
+def two_networks():
+    return nw.network_set(2 * math.pi * 1.3, [
+        nw.OutputNetwork("a", 0.1, [nw.Neuron(1, 1.0, 0), nw.Neuron(2, 0.5, 0.3)]),
+        nw.OutputNetwork("b", -0.2, [nw.Neuron(1, 0.8, 0), nw.Neuron(3, 0.2, 1.0)])],
+        [0.0, math.pi])
+
+
+def test_running_ports_and_defaults():
+    system = LcpgnnSystem(two_networks())
+    names = [system.get_input_port(i).get_name() for i in range(system.num_input_ports())]
+    assert names == ["frequency", "amplitude_scale", "offset"]
+    assert system.trajectory_output.size() == 2
+    assert system.trajectory_rate_output.size() == 2
+    assert system.oscillator_state_output.size() == 8
+    ctx = system.CreateDefaultContext()
+    q = system.trajectory_output.Eval(ctx)  # unconnected inputs: learned defaults
+    # Root at phase 0; network b at -pi: Q_b = -0.2 + 0.8 cos(-pi) + 0.2 cos(-3 pi - 1).
+    assert q == pytest.approx([0.1 + 1.0 + 0.5 * math.cos(-0.3),
+                               -0.2 - 0.8 + 0.2 * math.cos(-3 * math.pi - 1.0)])
+    system.amplitude_scale_input.FixValue(ctx, [2.0, 0.0])
+    system.offset_input.FixValue(ctx, [1.0, 1.0])
+    assert system.trajectory_output.Eval(ctx) == pytest.approx([1.1 + 2 * (q[0] - 0.1), 0.8])
+
+
+def test_trajectory_rate_matches_finite_difference():
+    system = LcpgnnSystem(two_networks())
+    sim = Simulator(system)
+    ctx = sim.get_mutable_context()
+    sim.AdvanceTo(0.3)
+    q0, rate = system.trajectory_output.Eval(ctx).copy(), system.trajectory_rate_output.Eval(ctx)
+    sim.AdvanceTo(0.3 + 1e-5)
+    assert (system.trajectory_output.Eval(ctx) - q0) / 1e-5 == pytest.approx(rate, rel=1e-3)
+
+
+def test_parameters_live_in_the_context():
+    system = LcpgnnSystem(two_networks())
+    ctx = system.CreateDefaultContext()
+    ctx.get_mutable_numeric_parameter(system.amplitude_index).SetFromVector(np.zeros(4))
+    assert system.trajectory_output.Eval(ctx) == pytest.approx([0.1, -0.2])
+
+
+@pytest.mark.parametrize("make", [
+    lambda: LcpgnnSystem(two_networks()),
+    lambda: FrequencyLearner(2, 8.0, learning.TwoStageConfig()),
+    lambda: HarmonicLearner(1, 2, 8.0, learning.TwoStageConfig(), 0.8),
+    lambda: PcpgLearner(1, pcpg.PcpgConfig(neurons=3), 8.0),
+])
+def test_scalar_conversion_and_taylor_linearisation(make):
+    system = make()
+    ad = system.ToAutoDiffXd()
+    assert ad.num_continuous_states() == system.num_continuous_states()
+    ctx = system.CreateDefaultContext()
+    for i in range(system.num_input_ports()):
+        port = system.get_input_port(i)
+        port.FixValue(ctx, np.full(port.size(), 0.3))
+    lin = FirstOrderTaylorApproximation(system, ctx)
+    n = system.num_continuous_states()
+    assert lin.A().shape == (n, n) and np.all(np.isfinite(lin.A()))
+
+
+def test_drake_linearize_matches_taylor_on_the_cycle():
+    # A limit cycle has no equilibrium: Linearize refuses by default, and with the check
+    # disabled gives the same Jacobians as FirstOrderTaylorApproximation.
+    system = LcpgnnSystem(two_networks())
+    ctx = system.CreateDefaultContext()
+    system.frequency_input.FixValue(ctx, [8.0])
+    system.amplitude_scale_input.FixValue(ctx, [1.0, 1.0])
+    system.offset_input.FixValue(ctx, [0.0, 0.0])
+    port = dict(input_port_index=system.frequency_input.get_index(),
+                output_port_index=system.trajectory_output.get_index())
+    with pytest.raises(RuntimeError, match="equilibrium"):
+        Linearize(system, ctx, **port)
+    lin = Linearize(system, ctx, equilibrium_check_tolerance=math.inf, **port)
+    taylor = FirstOrderTaylorApproximation(system, ctx, **port)
+    assert lin.A() == pytest.approx(taylor.A()) and lin.B() == pytest.approx(taylor.B())
+
+
+def test_floquet_multipliers_match_prediction():
+    net = two_networks()
+    a = analysis.analyze(net)
+    T = 2 * math.pi / net.frequency
+    assert a.period == pytest.approx(T)
+    assert abs(a.multipliers[a.trivial_index] - 1.0) < 1e-6
+    assert a.stable
+    radial, phase = math.exp(-2 * 8.0 * T), math.exp(-5.0 * T)
+    mods = np.sort(np.abs(a.nontrivial))
+    assert mods[:4] == pytest.approx([radial] * 4, rel=2e-2)  # ~5e-6: integration-limited
+    assert mods[4:] == pytest.approx([phase] * 3, rel=1e-3)
+    assert a.closure_error < 1e-6
+    assert a.A.shape == (8, 8) and a.B.shape == (8, 1) and a.C.shape == (2, 8)
+
+
+@pytest.fixture(scope="module")
+def learned_gait():
+    t = np.linspace(0, 10, 2001)
+    w = 2 * math.pi * 1.3 * t
+    v = [0.1 * np.sin(w) + 0.3 * np.sin(2 * w + 1) + 0.05 * np.sin(3 * w),
+         -0.2 + 0.2 * np.sin(w + 2) + 0.1 * np.sin(2 * w)]
+    return train.learn_two_stage(make_signal(t, v, ["hip", "knee"]))
+
+
+def test_learned_set_shares_one_rhythm(learned_gait):
+    net = learned_gait.network
+    assert len(net.networks) == 2 and len(net.couplings) == 1
+    assert learned_gait.errors.max() < 0.005
+
+
+def test_kick_of_half_an_amplitude_recovers_within_three_periods(learned_gait):
+    back, _, d = analysis.kick_recovery(learned_gait.network, kick=0.5)
+    assert d[0] > 0.1
+    assert back < 3.0
+
+
+def test_frequency_learner_locks_to_a_sine_in_the_simulator():
+    sig = make_signal(np.linspace(0, 8, 1601), np.sin(2 * math.pi * 1.3 *
+                                                      np.linspace(0, 8, 1601)))
+    omega, *_ = train.learn_frequency(sig, learning.TwoStageConfig(), 50)
+    assert omega == pytest.approx(2 * math.pi * 1.3, rel=1e-4)
