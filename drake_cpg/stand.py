@@ -23,6 +23,15 @@ FALL_HEIGHT_M = 0.2  # torso origin below this: fallen
 FALL_TILT_DEG = 60.0  # torso z axis further than this from the ground normal: fallen
 
 
+def check_run(duration: float, world: WorldConfig) -> None:
+    """The checks every simulated run shares: its duration and a discrete plant's world."""
+    require_finite("duration", duration, positive=True, hi=3600.0)
+    if world.plant.time_step <= 0:
+        raise InputError(f"time step must be > 0, got {world.plant.time_step:g}")
+    require_finite("time step", world.plant.time_step, positive=True, hi=0.02)
+    world.validate()
+
+
 @dataclass
 class StandScenario:
     """Everything a standing run needs; loads from YAML (unknown keys fail)."""
@@ -39,11 +48,7 @@ class StandScenario:
         integration_scheme="explicit_euler", max_step_size=1e-3, use_error_control=False))
 
     def validate(self) -> None:
-        require_finite("duration", self.simulation_duration, positive=True, hi=3600.0)
-        if self.world.plant.time_step <= 0:
-            raise InputError(f"time step must be > 0, got {self.world.plant.time_step:g}")
-        require_finite("time step", self.world.plant.time_step, positive=True, hi=0.02)
-        self.world.validate()
+        check_run(self.simulation_duration, self.world)
         self.llj.validate()
         self.push.validate()
 
@@ -66,6 +71,14 @@ def torso_height_and_tilt(plant_state: np.ndarray) -> tuple[np.ndarray, np.ndarr
     qx, qy = q[:, 1], q[:, 2]
     cos_tilt = np.clip(1.0 - 2.0 * (qx**2 + qy**2), -1.0, 1.0)
     return q[:, 6], np.degrees(np.arccos(cos_tilt))
+
+
+def torso_pose(plant_state: np.ndarray) -> np.ndarray:
+    """(N, 3) torso x, y (m) and yaw (rad, unwrapped) from a plant state log."""
+    q = np.atleast_2d(plant_state)
+    w, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+    yaw = np.unwrap(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y**2 + z**2)))
+    return np.column_stack([q[:, 4], q[:, 5], yaw])
 
 
 def fell(plant_state: np.ndarray) -> bool:

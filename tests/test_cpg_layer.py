@@ -7,7 +7,7 @@ import pytest
 from pydrake.systems.primitives import FirstOrderTaylorApproximation
 
 from drake_cpg.cpg import network
-from drake_cpg.cpg.layer import LOAD_NETWORK, TURN_NETWORK, CpgLayer
+from drake_cpg.cpg.layer import LOAD_NETWORK, TURN_PREFIX, CpgLayer, mirror
 from drake_cpg.errors import InputError
 from drake_cpg.mlr.policy import Policy
 from drake_cpg.nao.joints import MOTORS
@@ -22,7 +22,10 @@ def _net(name, offset, a1, a2=0.0, phase2=0.3):
 
 def _set():
     nets = [_net(m, 0.01 * i, 0.1 + 0.01 * i) for i, m in enumerate(MOTORS)]
-    nets += [_net(TURN_NETWORK, 0.05, 0.1, 0.04), _net(LOAD_NETWORK, 0.0, 0.8)]
+    nets += [_net(TURN_PREFIX + "LHipYawPitch", 0.05, 0.1, 0.04),
+             _net(TURN_PREFIX + "LHipRoll", 0.02, 0.03, 0.0),
+             _net(TURN_PREFIX + "RHipRoll", -0.01, 0.05, 0.0),
+             _net(LOAD_NETWORK, 0.0, 0.8)]
     return network.network_set(OMEGA, nets, [0.0] * len(nets), method="two-stage")
 
 
@@ -62,16 +65,32 @@ def test_policy_scales_the_right_joints():
         pytest.approx(-0.05)
 
 
-def test_negative_turn_is_the_pattern_half_a_cycle_later():
+def test_negative_turn_is_the_mirror_pattern_half_a_cycle_later():
     layer = CpgLayer(_set(), feedback=False)
-    hyp = MOTORS.index("LHipYawPitch")
-    straight = layer.desired_state_output.Eval(_context(layer))[hyp]
-    left = layer.desired_state_output.Eval(_context(layer, policy=Policy(turn=1.0)))[hyp]
-    right = layer.desired_state_output.Eval(_context(layer, policy=Policy(turn=-1.0)))[hyp]
-    # At phase 0 the turn pattern is 0.05 + 0.1 cos 0 + 0.04 cos(−0.3); half a cycle later
-    # its fundamental changes sign and its second harmonic does not.
-    assert left - straight == pytest.approx(0.05 + 0.1 + 0.04 * math.cos(0.3))
-    assert right - straight == pytest.approx(0.05 - 0.1 + 0.04 * math.cos(0.3))
+    hyp, lroll, rroll = (MOTORS.index(m) for m in ("LHipYawPitch", "LHipRoll", "RHipRoll"))
+
+    def q(turn):
+        return layer.desired_state_output.Eval(_context(layer, policy=Policy(turn=turn)))
+
+    straight, left, right = q(0.0), q(1.0), q(-1.0)
+    # At phase 0 the hip yaw-pitch pattern is 0.05 + 0.1 cos 0 + 0.04 cos(−0.3); half a cycle
+    # later its fundamental changes sign and its second harmonic does not.
+    assert left[hyp] - straight[hyp] == pytest.approx(0.05 + 0.1 + 0.04 * math.cos(0.3))
+    assert right[hyp] - straight[hyp] == pytest.approx(0.05 - 0.1 + 0.04 * math.cos(0.3))
+    # Roll joints take the other side's pattern, sign flipped.
+    assert left[lroll] - straight[lroll] == pytest.approx(0.02 + 0.03)
+    assert right[lroll] - straight[lroll] == pytest.approx(-(-0.01 - 0.05))
+    assert right[rroll] - straight[rroll] == pytest.approx(-(0.02 - 0.03))
+    # Motors without a turn pattern do not move.
+    knee = MOTORS.index("LKneePitch")
+    assert right[knee] == pytest.approx(straight[knee])
+
+
+def test_mirror_motors():
+    assert mirror("LHipRoll") == ("RHipRoll", -1.0)
+    assert mirror("RKneePitch") == ("LKneePitch", 1.0)
+    assert mirror("LHipYawPitch") == ("LHipYawPitch", 1.0)
+    assert mirror("HeadYaw") == ("HeadYaw", 1.0)
 
 
 def test_gyro_feedback_only_when_switched_on():
@@ -122,5 +141,9 @@ def test_scalar_conversion_and_taylor_approximation():
 def test_missing_networks_are_refused():
     nets = [_net(m, 0.0, 0.1) for m in MOTORS]
     bad = network.network_set(OMEGA, nets, method="two-stage")
-    with pytest.raises(InputError, match="turn"):
+    with pytest.raises(InputError, match="turn:LHipYawPitch"):
         CpgLayer(bad)
+    lonely = nets + [_net(TURN_PREFIX + "LHipYawPitch", 0, 0.1),
+                     _net(TURN_PREFIX + "LAnkleRoll", 0, 0.1), _net(LOAD_NETWORK, 0, 0.5)]
+    with pytest.raises(InputError, match="mirror motor's: LAnkleRoll"):
+        CpgLayer(network.network_set(OMEGA, lonely, method="two-stage"))

@@ -1,31 +1,34 @@
-"""`drake-cpg demo`: the main job on embedded defaults (for now: NAO standing, then pushed)."""
-
-from __future__ import annotations
+"""`drake-cpg demo`: the main job on embedded defaults: NAO walks straight, then an arc, under
+the packaged CPG; each run is written as a Meshcat HTML replay and a PNG."""
 
 from pathlib import Path
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("demo", help="run the demo on embedded defaults, write replay and plots")
+    p = sub.add_parser("demo", help="walk straight and on an arc; write replays and plots")
     p.add_argument("--out", default="out", help="output folder (default: out)")
-    p.add_argument("--duration", type=float, default=5.0, help="simulated time, s")
+    p.add_argument("--duration", type=float, default=10.0, help="simulated s per walk")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
     from drake_cpg.cli.common import print_summary
-    from drake_cpg.stand import StandScenario, plot_stand, run_stand
+    from drake_cpg.hldu.paths import PathSpec
     from drake_cpg.viz import make_meshcat, recording
+    from drake_cpg.walk import WalkScenario, run_walk
+    from drake_cpg.walk_metrics import plot_walk
 
     out = Path(args.out)
-    scenario = StandScenario(simulation_duration=args.duration)
-    scenario.push.impulse_Ns = 1.0
-    scenario.validate()
-    meshcat = make_meshcat(live=False)
-    html, png = out / "stand.html", out / "stand.png"
-    with recording(meshcat, html):
-        result = run_stand(scenario, meshcat)
-    plot_stand(result.logs, png)
-    print_summary(result.summary, as_json=False)
-    print(f"wrote {html} (open in a browser) and {png}")
+    runs = {"walk_straight": PathSpec(), "walk_arc": PathSpec(kind="arc", radius=1.0)}
+    for name, path in runs.items():
+        scenario = WalkScenario(path=path, simulation_duration=args.duration)
+        scenario.validate()
+        meshcat = make_meshcat(live=False)
+        html, png = out / f"{name}.html", out / f"{name}.png"
+        with recording(meshcat, html):
+            result = run_walk(scenario, meshcat)
+        plot_walk(result.logs, path, png, title=f"NAO walking: {name.split('_')[1]}")
+        print(f"== {name}")
+        print_summary(result.summary, as_json=False)
+        print(f"wrote {html} (open in a browser) and {png}")
     return 0

@@ -2,19 +2,22 @@
 shared rhythm, modulated by the MLR's policy vector, with gyro and foot-pressure feedback.
 
 One network per motor (named as the motor; a motor that does not move in the taught gait has
-a network of zero amplitude), plus two networks that are not motors:
+a network of zero amplitude), plus networks that are not motors:
 
-- `turn`: the hip yaw-pitch pattern of the taught left arc minus that of the straight walk.
-  The policy's `turn` scales it; a negative turn plays it half a gait cycle later (the mirror
-  arc: harmonic k of a pattern shifted by π is multiplied by (−1)^k).
+- `turn:<motor>`: that motor's trajectory on the taught left arc minus the straight one (at
+  least `turn:LHipYawPitch`, the turning motor; the hip pitch and roll joints that compensate
+  its tilted axis change as much). The policy's `turn` scales these patterns. A negative turn
+  plays the mirror arc: each motor takes its mirror motor's pattern (left ↔ right; roll and yaw
+  change sign) half a gait cycle later, and harmonic k of a pattern shifted by π is multiplied
+  by (−1)^k.
 - `load_balance`: the taught (f_L − f_R)/(f_L + f_R), the weight carried by the left minus the
   right sole, over the cycle: the layer's expectation of what the feet will feel.
 
 Motor targets (rad), with Q_j the output of network j at oscillation scale s_j (network.py),
-ramp ρ(t) = smoothstep(t / onset) the gait onset:
+ramp ρ(t) = smoothstep(t / onset) the gait onset, T_m the turn pattern of motor m and m' its
+mirror motor with sign σ_m:
 
-    q_m = Q_m(s_m ρ) + posture_m + turn⁺ ρ T(θ) + turn⁻ ρ T(θ + π)     (T: the turn network)
-          + feedback_m
+    q_m = Q_m(s_m ρ) + posture_m + turn⁺ ρ T_m(θ) + turn⁻ ρ σ_m T_m'(θ + π) + feedback_m
     s = step_amplitude (hip, knee, ankle pitch), lateral_sway (hip and ankle roll),
         arm_swing (arms), 1 otherwise
     posture: torso_pitch on both hip pitches; knee_bend on the knees, −½ of it on hip and
@@ -23,7 +26,7 @@ ramp ρ(t) = smoothstep(t / onset) the gait onset:
 Feedback pathways (switchable, gains from the policy vector):
 
     gyro → posture:   Δ ankle pitch = k_pitch ω_y,   Δ ankle roll = k_roll ω_x
-    gyro → heading:   ψ' = ω_z − ω_cmd,   turn ← turn − k_heading ψ
+    gyro → heading:   ψ' = ω_z − ρ ω_cmd,   turn ← turn − k_heading ψ
     feet → rhythm:    ω₀ ← ω₀ + k_phase (c − ĉ(θ)) ∂ĉ/∂θ,   c = measured load balance
 
 The last line is gradient descent of the rhythm's phase on ½(c − ĉ(θ))²: the rhythm is pulled
@@ -46,13 +49,25 @@ from drake_cpg.errors import InputError
 from drake_cpg.mlr.policy import NAMES as POLICY_NAMES
 from drake_cpg.nao.joints import MOTORS
 
-TURN_NETWORK = "turn"
+TURN_PREFIX = "turn:"
+TURN_MOTOR = "LHipYawPitch"  # the motor that turns; its pattern must be taught
 LOAD_NETWORK = "load_balance"
 SAGITTAL = ("LHipPitch", "LKneePitch", "LAnklePitch", "RHipPitch", "RKneePitch", "RAnklePitch")
 ROLL = ("LHipRoll", "LAnkleRoll", "RHipRoll", "RAnkleRoll")
 ARMS = tuple(m for m in MOTORS if m[1:].startswith(("Shoulder", "Elbow", "Wrist", "Hand")))
 MIN_LOAD_N = 5.0  # below this total sole force the feet tell nothing about the phase
 P = {name: i for i, name in enumerate(POLICY_NAMES)}
+
+
+def mirror(motor: str) -> tuple[str, float]:
+    """The motor that mirrors `motor` across the sagittal plane, and the sign that maps its
+    angle: roll and yaw axes flip, pitch axes do not. HipYawPitch is one motor for both legs
+    and mirrors onto itself."""
+    if motor.endswith("HipYawPitch") or motor[0] not in "LR":
+        return motor, 1.0
+    other = ("R" if motor[0] == "L" else "L") + motor[1:]
+    flips = ("Roll", "Yaw")
+    return other, (-1.0 if any(f in motor for f in flips) else 1.0)
 
 
 def smoothstep(u):
@@ -65,11 +80,12 @@ class LayerStructure:
     """Index arrays that turn a network set into motor targets (built once per system)."""
 
     motor_network: np.ndarray  # (25,) network index of each motor
-    turn: int  # network index of the turn pattern
+    turn_left: np.ndarray  # (25,) network index of each motor's turn pattern, −1 for none
+    turn_right: np.ndarray  # (25,) network index of its mirror motor's pattern, −1 for none
+    turn_sign: np.ndarray  # (25,) sign applied to the mirror pattern
     load: int  # network index of the expected load balance
     scale_class: np.ndarray  # (M,) 0 none, 1 sagittal, 2 roll, 3 arms
     neuron_sign: np.ndarray  # (K,) (−1)^R_i: the half-cycle shift of each harmonic
-    hip_yaw: int  # motor index of LHipYawPitch
     hip_pitch: np.ndarray  # motor indices
     knee: np.ndarray
     ankle_pitch: np.ndarray
@@ -78,9 +94,20 @@ class LayerStructure:
 
 def layer_structure(net: network.LcpgnnSet) -> LayerStructure:
     names = net.names
-    missing = [m for m in (*MOTORS, TURN_NETWORK, LOAD_NETWORK) if m not in names]
+    missing = [m for m in (*MOTORS, TURN_PREFIX + TURN_MOTOR, LOAD_NETWORK) if m not in names]
     if missing:
         raise InputError(f"the CPG network set lacks network(s) {', '.join(missing)}")
+    turned = [n[len(TURN_PREFIX):] for n in names if n.startswith(TURN_PREFIX)]
+    unknown = [m for m in turned if m not in MOTORS]
+    if unknown:
+        raise InputError(f"turn networks for unknown motor(s) {', '.join(unknown)}")
+    lonely = [m for m in turned if mirror(m)[0] not in turned]
+    if lonely:
+        raise InputError(f"turn network(s) without their mirror motor's: {', '.join(lonely)}")
+
+    def turn_index(motor):
+        name = TURN_PREFIX + motor
+        return names.index(name) if name in names else -1
     ratios = np.array([u.ratio for n in net.networks for u in n.neurons])
     if np.any(np.abs(ratios - np.round(ratios)) > 1e-9):
         raise InputError("the CPG layer needs integer frequency ratios (a two-stage network)")
@@ -93,9 +120,11 @@ def layer_structure(net: network.LcpgnnSet) -> LayerStructure:
 
     return LayerStructure(
         motor_network=np.array([names.index(m) for m in MOTORS]),
-        turn=names.index(TURN_NETWORK), load=names.index(LOAD_NETWORK), scale_class=cls,
+        turn_left=np.array([turn_index(m) for m in MOTORS]),
+        turn_right=np.array([turn_index(mirror(m)[0]) for m in MOTORS]),
+        turn_sign=np.array([mirror(m)[1] for m in MOTORS]),
+        load=names.index(LOAD_NETWORK), scale_class=cls,
         neuron_sign=np.where(np.round(ratios).astype(int) % 2 == 0, 1.0, -1.0),
-        hip_yaw=MOTORS.index("LHipYawPitch"),
         hip_pitch=motors("LHipPitch", "RHipPitch"), knee=motors("LKneePitch", "RKneePitch"),
         ankle_pitch=motors("LAnklePitch", "RAnklePitch"),
         ankle_roll=motors("LAnkleRoll", "RAnkleRoll"),
@@ -131,8 +160,13 @@ def CpgLayer_(T):
             sqrt_mu = math.sqrt(network_set.oscillator.mu)
             # Output weights: wave_j = Σ_i W_ji x_i is network j's oscillating part.
             self._W = a.membership * a.amplitude / sqrt_mu
-            self._turn_w = self._W[st.turn]
-            self._turn_w_mirror = self._turn_w * st.neuron_sign
+            # Turn patterns per motor: (25, K) weights and (25,) offsets, left and mirrored.
+            has_l, has_r = st.turn_left >= 0, st.turn_right >= 0
+            self._turn_l = np.where(has_l[:, None], self._W[st.turn_left], 0.0)
+            self._turn_l_off = np.where(has_l, a.offset[st.turn_left], 0.0)
+            self._turn_r = np.where(has_r[:, None], self._W[st.turn_right] * st.neuron_sign,
+                                    0.0) * st.turn_sign[:, None]
+            self._turn_r_off = np.where(has_r, a.offset[st.turn_right], 0.0) * st.turn_sign
             self._load_w = self._W[st.load]
             # On the cycle x_i = √μ cos(R_i θ − φ_i): ∂x_i/∂θ = −R_i y_i.
             self._load_slope_w = -self._load_w * a.ratio
@@ -201,8 +235,9 @@ def CpgLayer_(T):
             rhs = self._rhs_cache.Eval(context)
             dpsi = 0.0
             if self.feedback:
-                dpsi = self.gyro_input.Eval(context)[2] - self.yaw_rate_command_input.Eval(
-                    context)[0]
+                # The command ramps in with the gait: no yaw is asked of a robot not yet walking.
+                dpsi = self.gyro_input.Eval(context)[2] - self._ramp(context) * \
+                    self.yaw_rate_command_input.Eval(context)[0]
             derivatives.get_mutable_vector().SetFromVector(np.concatenate([rhs, [dpsi]]))
 
         def CalcDesiredState(self, context, output):
@@ -219,9 +254,9 @@ def CpgLayer_(T):
             # Turning: the taught pattern, or its mirror half a cycle later.
             turn = self._turn(policy, psi)
             left, right = np.maximum(turn, 0.0) * ramp, np.maximum(-turn, 0.0) * ramp
-            w = left * self._turn_w + right * self._turn_w_mirror
-            q[st.hip_yaw] += (left + right) * a.offset[st.turn] + w @ x
-            qd[st.hip_yaw] += w @ dx
+            w = left * self._turn_l + right * self._turn_r
+            q += left * self._turn_l_off + right * self._turn_r_off + w @ x
+            qd += w @ dx
             # Posture.
             bend = policy[P["knee_bend"]]
             q[st.hip_pitch] += policy[P["torso_pitch"]] - 0.5 * bend

@@ -11,7 +11,7 @@
 | 6 | knee_bend        | rad           | 0       | added to knees, −½ on hip and ankle pitch    |
 | 7 | gyro_pitch_gain  | rad per rad/s | 0.05    | torso pitch rate → ankle pitch               |
 | 8 | gyro_roll_gain   | rad per rad/s | 0.05    | torso roll rate → ankle roll                 |
-| 9 | heading_gain     | 1/rad         | 2       | integrated yaw-rate error → turn             |
+| 9 | heading_gain     | 1/rad         | 5       | integrated yaw-rate error → turn             |
 |10 | phase_reset_gain | rad/s         | 2       | foot loading → rhythm entrainment            |
 
 A negative turn plays the taught pattern half a cycle later: the mirror arc, to the right.
@@ -40,7 +40,7 @@ class Policy:
     knee_bend: float = 0.0
     gyro_pitch_gain: float = 0.05
     gyro_roll_gain: float = 0.05
-    heading_gain: float = 2.0
+    heading_gain: float = 5.0
     phase_reset_gain: float = 2.0
 
     def validate(self) -> "Policy":

@@ -1,0 +1,38 @@
+"""`drake-cpg teach`: teach the CPG layer's networks from the teacher gait."""
+
+from pathlib import Path
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("teach", help="learn the walking CPG networks from the teacher gait",
+                       description="Plan the teacher gaits (straight and a left arc), replay "
+                       "them, and learn one gait period of their joint trajectories with the "
+                       "two-stage algorithm. Without --out, rewrites the packaged default.")
+    p.add_argument("--config", metavar="FILE.yaml", help="TeachConfig YAML (gait, turn radius, "
+                   "learning)")
+    p.add_argument("--out", metavar="NET.yaml", help="network file to write "
+                   "(default: the packaged default CPG)")
+    p.add_argument("--plot", metavar="OUT.png", help="teaching vs regenerated trajectories")
+    p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from drake_cpg.cli.common import check_output_path, print_summary
+    from drake_cpg.cpg import persistence
+    from drake_cpg.io import load_yaml_typed
+    from drake_cpg.teach import TeachConfig, teach
+    from drake_cpg.walk import default_network_path
+
+    check_output_path(args.plot, ".png", "--plot")
+    check_output_path(args.out, ".yaml", "--out")
+    config = load_yaml_typed(args.config, TeachConfig) if args.config else TeachConfig()
+    result = teach(config, progress=lambda msg: print(f"teach: {msg}", flush=True))
+    out = Path(args.out) if args.out else default_network_path()
+    persistence.save(result.network, out)
+    if args.plot:
+        from drake_cpg.cpg.plotting import learning_figure
+
+        learning_figure(result.signal, result.learned, args.plot)
+    print_summary({**result.summary, "out": str(out)}, args.json)
+    return 0

@@ -1,0 +1,157 @@
+"""Footsteps, their timing, the ZMP reference and the swing-foot trajectories.
+
+Pure functions of arrays. Poses on the ground are (x, y, yaw) rows: m, m, rad. Feet are indexed
+0 = left, 1 = right. The walking line starts at the origin heading +x; step k = 1..N puts the
+swing foot beside the line's pose c_k, where c_k advances by the step length L and turns by
+φ = κ·L (κ the curvature) per step, so the line is the arc of radius 1/κ through the origin
+tangent to +x (a straight line for κ = 0). The last step closes the feet: c_N = c_{N−1}.
+
+Step k lasts T: a double support of r·T, during which the ZMP moves from the old stance foot to
+the new one, then a single support while the swing foot travels to its footstep and sets down.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+LEFT, RIGHT = 0, 1
+# Side of each foot: the left sole sits at +w/2 of the walking line, the right at −w/2.
+_SIDE = np.array([1.0, -1.0])
+
+
+def walking_line(num_steps: int, step_length: float, turn: float) -> np.ndarray:
+    """Poses c_0..c_N (N+1, 3) of the walking line at each step (closing step: c_N = c_{N−1})."""
+    k = np.minimum(np.arange(num_steps + 1), max(num_steps - 1, 0)).astype(float)
+    yaw = k * turn
+    s = k * step_length
+    if abs(turn) < 1e-12:
+        return np.column_stack([s, np.zeros_like(s), yaw])
+    radius = step_length / turn
+    return np.column_stack([radius * np.sin(yaw), radius * (1 - np.cos(yaw)), yaw])
+
+
+def beside(line: np.ndarray, foot: np.ndarray, width: float) -> np.ndarray:
+    """Sole poses (n, 3) of `foot` (n,) placed width/2 to its side of the line poses (n, 3)."""
+    off = 0.5 * width * _SIDE[foot]
+    c, s = np.cos(line[:, 2]), np.sin(line[:, 2])
+    return np.column_stack([line[:, 0] - s * off, line[:, 1] + c * off, line[:, 2]])
+
+
+@dataclass
+class Footsteps:
+    """Where each foot stands: the start, then one footstep per step."""
+
+    start: np.ndarray  # (2, 3) left and right sole poses before the first step
+    swing: np.ndarray  # (N,) foot that moves at step k (LEFT/RIGHT); the right foot moves first
+    target: np.ndarray  # (N, 3) where it lands
+    line: np.ndarray  # (N+1, 3) walking line poses c_0..c_N
+
+    @property
+    def num_steps(self) -> int:
+        return len(self.swing)
+
+    def stance_poses(self) -> np.ndarray:
+        """(N+1, 2, 3): both sole poses after step k (row 0: the start)."""
+        n = self.num_steps
+        poses = np.empty((n + 1, 2, 3))
+        for foot in (LEFT, RIGHT):
+            # Row j of `table` is where step j left this foot (row 0: the start); after step k
+            # the foot is where the last step ≤ k that moved it put it.
+            table = np.vstack([self.start[foot], self.target])
+            moved = np.where(self.swing == foot, np.arange(1, n + 1), 0)
+            poses[:, foot] = table[np.concatenate([[0], np.maximum.accumulate(moved)])]
+        return poses
+
+
+def plan_footsteps(num_steps: int, step_length: float, step_width: float,
+                   turn: float) -> Footsteps:
+    line = walking_line(num_steps, step_length, turn)
+    swing = (np.arange(num_steps) % 2 == 0).astype(int)  # right (1), left (0), right, ...
+    start = beside(np.repeat(line[:1], 2, axis=0), np.array([LEFT, RIGHT]), step_width)
+    return Footsteps(start=start, swing=swing, target=beside(line[1:], swing, step_width),
+                     line=line)
+
+
+def zmp_point(pose: np.ndarray, foot: np.ndarray, dx: float, dy: float) -> np.ndarray:
+    """ZMP reference (n, 2) on stance soles (n, 3) of `foot`: dx forward, dy inward."""
+    inward = -dy * _SIDE[foot]
+    c, s = np.cos(pose[:, 2]), np.sin(pose[:, 2])
+    return np.column_stack([pose[:, 0] + c * dx - s * inward, pose[:, 1] + s * dx + c * inward])
+
+
+def midpoint(poses: np.ndarray, dx: float) -> np.ndarray:
+    """ZMP between two soles (…, 2, 3): their midpoint, dx forward along their mean heading."""
+    mid = poses[..., :2].mean(axis=-2)
+    yaw = np.angle(np.exp(1j * poses[..., 2]).sum(axis=-1))
+    return mid + dx * np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
+
+
+@dataclass
+class Timing:
+    settle: float  # s before step 1
+    period: float  # s per step
+    double_support: float  # s of each step on both feet
+    final: float  # s after the last step
+
+    def step_start(self, num_steps: int) -> np.ndarray:
+        """Start time (s) of each step (N,)."""
+        return self.settle + self.period * np.arange(num_steps)
+
+
+def zmp_reference(steps: Footsteps, timing: Timing, t: np.ndarray, dx: float,
+                  dy: float) -> np.ndarray:
+    """ZMP reference (len(t), 2): between the feet while settling, on the stance sole during
+    single support, moving linearly during double support, between the feet at the end."""
+    n = steps.num_steps
+    poses = steps.stance_poses()
+    stance = 1 - steps.swing
+    on_stance = zmp_point(poses[:-1][np.arange(n), stance], stance, dx, dy)  # step k's support
+    points = np.vstack([midpoint(poses[0], dx), on_stance, midpoint(poses[-1], dx)])
+    t0 = timing.step_start(n)
+    # Knots: hold at the start until settle, each step's ZMP reached at the end of its double
+    # support and held through its single support, the final midpoint after the last one.
+    knot_t = np.concatenate([[timing.settle], np.ravel(np.column_stack(
+        [t0 + timing.double_support, t0 + timing.period])),
+        [timing.settle + n * timing.period + timing.double_support]])
+    knot_p = np.vstack([points[:1], np.repeat(on_stance, 2, axis=0), points[-1:]])
+    return np.column_stack([np.interp(t, knot_t, knot_p[:, i]) for i in range(2)])
+
+
+def min_jerk(tau: np.ndarray) -> np.ndarray:
+    """0 → 1 with zero rate and acceleration at both ends."""
+    tau = np.clip(tau, 0.0, 1.0)
+    return tau**3 * (10 - 15 * tau + 6 * tau**2)
+
+
+def lift(tau: np.ndarray) -> np.ndarray:
+    """0 → 1 → 0 bump, zero rate at both ends; quadratic at the ends, so the sole rises faster
+    than the cubic min-jerk advance and the toe does not scuff."""
+    tau = np.clip(tau, 0.0, 1.0)
+    return 16 * tau**2 * (1 - tau) ** 2
+
+
+def foot_trajectories(steps: Footsteps, timing: Timing, t: np.ndarray, swing_height: float,
+                      landing: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Sole positions (len(t), 2, 3) (m) and yaws (len(t), 2) (rad) of both feet at times t.
+
+    The swing sole's advance and turn end `landing` (a fraction of the single support) before
+    touchdown: it then comes down vertically, which keeps it from sliding and pivoting as it
+    lands."""
+    n = steps.num_steps
+    poses = steps.stance_poses()
+    t0 = timing.step_start(n)
+    # The step each sample belongs to (−1 while settling) and its single-support phase.
+    k = np.clip(np.searchsorted(t0, t, side="right") - 1, -1, n - 1)
+    single = timing.period - timing.double_support
+    tau = np.where(k >= 0, (t - t0[np.maximum(k, 0)] - timing.double_support) / single, 0.0)
+    before = poses[k + 1 - (k >= 0)]  # (len(t), 2, 3): feet at the start of step k
+    after = poses[k + 1]  # feet at its end
+    s = min_jerk(tau / (1.0 - landing))[:, None]
+    dyaw = np.angle(np.exp(1j * (after[..., 2] - before[..., 2])))
+    xy = before[..., :2] + s[..., None] * (after[..., :2] - before[..., :2])
+    yaw = before[..., 2] + min_jerk(tau)[:, None] * dyaw
+    moving = (after[..., :2] != before[..., :2]).any(axis=-1)
+    z = swing_height * lift(tau)[:, None] * moving
+    return np.concatenate([xy, z[..., None]], axis=-1), yaw

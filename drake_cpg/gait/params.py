@@ -1,0 +1,98 @@
+"""The teacher gait's parameters: one typed dataclass, loadable from YAML, checked up front."""
+
+# No `from __future__ import annotations` here: yaml_load_typed reads the dataclasses' field
+# types at run time, and string annotations would hide them.
+
+
+import dataclasses
+from dataclasses import dataclass
+
+from drake_cpg.errors import InputError
+from drake_cpg.io import require_finite
+
+
+@dataclass
+class GaitParams:
+    """A walk of `num_steps` steps along a straight line (curvature 0) or an arc.
+
+    Every step advances the walking line by step_length and turns it by
+    curvature·step_length rad; the last step closes the feet side by side.
+    """
+
+    # Advance of the walking line per step (m); one stride (same foot) is two steps.
+    step_length: float = 0.06
+    # Duration of one step (s): double support, then single support while one foot swings.
+    step_period: float = 0.25
+    # Lateral distance between the two sole centres (m).
+    step_width: float = 0.10
+    # Height of the whole-body centre of mass above the ground (m), the LIPM height.
+    com_height: float = 0.267
+    # Curvature of the walking line (1/m, + = turning left); radius = 1/curvature.
+    curvature: float = 0.0
+    # Fraction of each step spent on both feet (dimensionless, 0–0.9).
+    double_support_ratio: float = 0.25
+    # Peak lift of the swing sole above the ground (m).
+    swing_height: float = 0.02
+    # Last fraction of the single support in which the swing sole, already over its footstep,
+    # only comes down (dimensionless, 0–0.5). 0.2 walks straighter and survives harsher
+    # parameters but under-turns arcs (docs/gait.md); 0 lands while still moving.
+    landing_ratio: float = 0.0
+    # ZMP reference forward of the stance sole origin (the ankle), in the sole frame (m).
+    zmp_offset_x: float = 0.015
+    # ZMP reference inward of the stance sole origin (towards the other foot) (m).
+    zmp_offset_y: float = 0.015
+    # Number of steps, the closing one included.
+    num_steps: int = 80
+    # Standing on both feet at the start, before the first step (s); the CoM shifts over the
+    # first support foot during it.
+    settle_time: float = 0.5
+    # Standing on both feet after the last step (s).
+    final_time: float = 1.0
+    # Shoulder-pitch swing amplitude (rad); the left arm swings forward with the right leg.
+    arm_swing: float = 0.15
+    # Sampling period of the pattern (ZMP preview control and IK frames) (s).
+    sample_period: float = 0.01
+    # Preview horizon of the ZMP preview controller (s).
+    preview_horizon: float = 1.6
+
+    def validate(self) -> None:
+        """Raises InputError naming the first out-of-range field."""
+        require_finite("step_length", self.step_length, lo=-0.1, hi=0.3)
+        require_finite("step_period", self.step_period, lo=0.1, hi=2.0)
+        require_finite("step_width", self.step_width, lo=0.07, hi=0.2)
+        require_finite("com_height", self.com_height, lo=0.15, hi=0.4)
+        require_finite("curvature", self.curvature, lo=-5.0, hi=5.0)
+        require_finite("double_support_ratio", self.double_support_ratio, lo=0.05, hi=0.9)
+        require_finite("swing_height", self.swing_height, nonnegative=True, hi=0.1)
+        require_finite("landing_ratio", self.landing_ratio, nonnegative=True, hi=0.5)
+        require_finite("zmp_offset_x", self.zmp_offset_x, lo=-0.05, hi=0.07)
+        require_finite("zmp_offset_y", self.zmp_offset_y, lo=-0.03, hi=0.04)
+        require_finite("num_steps", self.num_steps, lo=1, hi=10000)
+        if self.num_steps != int(self.num_steps):
+            raise InputError(f"num_steps must be an integer, got {self.num_steps!r}")
+        require_finite("settle_time", self.settle_time, nonnegative=True, hi=60.0)
+        require_finite("final_time", self.final_time, nonnegative=True, hi=60.0)
+        require_finite("arm_swing", self.arm_swing, nonnegative=True, hi=1.0)
+        require_finite("sample_period", self.sample_period, lo=1e-3, hi=0.05)
+        require_finite("preview_horizon", self.preview_horizon, lo=0.2, hi=5.0)
+        steps_per_sample = self.step_period * (1 - self.double_support_ratio) / self.sample_period
+        if steps_per_sample < 4:
+            raise InputError(f"sample_period {self.sample_period:g} s leaves fewer than 4 "
+                             "samples per single support")
+
+    @property
+    def turn_per_step(self) -> float:
+        """Heading change of the walking line per step (rad, + = left)."""
+        return self.curvature * self.step_length
+
+    def duration(self) -> float:
+        """Total length of the pattern (s): settle, steps, final stand."""
+        return self.settle_time + self.num_steps * self.step_period + self.final_time
+
+
+def arc_params(radius: float, base: GaitParams | None = None) -> GaitParams:
+    """`base` (default GaitParams()) walking an arc of `radius` m (+ = left, − = right)."""
+    radius = require_finite("radius", radius)
+    if radius == 0:
+        raise InputError("radius must be nonzero (+ left, - right)")
+    return dataclasses.replace(base or GaitParams(), curvature=1.0 / radius)

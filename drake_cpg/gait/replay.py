@@ -1,0 +1,138 @@
+"""Replaying the teacher gait on the simulated NAO: TrajectorySource → LLJ → plant.
+
+    teacher (TrajectorySource, desired motor state 50) ─▶ llj ─▶ nao_plant ─▶ sensors ─▶ llj
+
+The plant starts at the gait's first frame (floating base and joints, at rest), so the desired
+and the actual state agree at t = 0.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.systems.analysis import SimulatorConfig
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import TrajectorySource
+
+from drake_cpg.diagrams import (
+    AddMeshcat,
+    AddNaoWithLlj,
+    ConnectDesiredState,
+    StandingDiagram,
+    add_logs,
+)
+from drake_cpg.gait.params import GaitParams
+from drake_cpg.gait.teacher import TeacherGait, desired_state_trajectory, make_teacher_gait
+from drake_cpg.hldu.paths import PathSpec, fit_circle, lateral_error
+from drake_cpg.io import require_finite
+from drake_cpg.llj.pid import LljConfig
+from drake_cpg.nao.world import WorldConfig
+from drake_cpg.stand import (
+    FALL_HEIGHT_M,
+    FALL_TILT_DEG,
+    RunLogs,
+    max_velocity_ratio,
+    simulate,
+    torso_height_and_tilt,
+    torso_pose,
+)
+
+# Explicit Euler at the plant step for the LLJ's integral state, as in StandScenario.
+SIMULATOR = SimulatorConfig(integration_scheme="explicit_euler", max_step_size=1e-3,
+                            use_error_control=False)
+
+
+def MakeTeacherDiagram(gait: TeacherGait, world: WorldConfig, llj: LljConfig,
+                       meshcat=None, kind: str = "cubic") -> StandingDiagram:
+    """NAO + sensors + LLJ fed the teacher's desired motor state; logs as MakeStandingDiagram's,
+    the desired state included. The plant's default positions are the gait's first frame."""
+    builder = DiagramBuilder()
+    nao, sensors, llj_h = AddNaoWithLlj(builder, world, llj)
+    source = builder.AddNamedSystem(
+        "teacher", TrajectorySource(desired_state_trajectory(gait, kind)))
+    ConnectDesiredState(builder, nao, llj_h, source.get_output_port())
+    nao.plant.SetDefaultPositions(gait.initial_positions)
+    if meshcat is not None:
+        AddMeshcat(builder, nao, meshcat)
+    logs = add_logs(builder, nao, sensors, {"desired_state": source.get_output_port()})
+    desired = np.concatenate([gait.motor_angles[0], gait.motor_rates[0]])
+    return StandingDiagram(builder.Build(), nao, sensors, llj_h, desired, logs)
+
+
+@dataclass
+class ReplayResult:
+    gait: TeacherGait
+    logs: RunLogs
+    summary: dict
+
+
+def replay_teacher(params: GaitParams | TeacherGait | None = None,
+                   world: WorldConfig | None = None, llj: LljConfig | None = None,
+                   duration: float | None = None, meshcat=None) -> ReplayResult:
+    """Simulates the NAO replaying the teacher gait for `duration` s (default: the whole gait;
+    past its end the last frame is held). Returns the logs and `walk_summary`."""
+    gait = params if isinstance(params, TeacherGait) else make_teacher_gait(params)
+    world = world or WorldConfig()
+    llj = llj or LljConfig()
+    duration = gait.times[-1] if duration is None else require_finite(
+        "duration", duration, positive=True, hi=3600.0)
+    built = MakeTeacherDiagram(gait, world, llj, meshcat)
+    logs, wall = simulate(built, duration, SIMULATOR, world.plant.time_step)
+    summary = walk_summary(gait, logs)
+    summary["realtime_factor"] = float(duration / wall) if wall > 0 else math.inf
+    summary["generation_time_s"] = gait.generation_time_s
+    return ReplayResult(gait, logs, summary)
+
+
+def walk_summary(gait: TeacherGait, logs: RunLogs) -> dict:
+    """What the replay did: fall, distance (m, along the torso path sampled once per stride,
+    which removes the sway), forward speed (m/s, that distance over the walking time), final
+    pose [x, y, yaw] (m, m, rad, yaw wrapped to (−π, π]), heading (rad, unwrapped: the total
+    turn) and, against the plan, lateral error (to the planned line or arc), heading creep (yaw
+    minus the planned torso yaw, per step) and, on arcs, the circle fitted to the torso path."""
+    p = gait.params
+    t = logs.t
+    pose = torso_pose(logs["plant_state"])
+    height, tilt = torso_height_and_tilt(logs["plant_state"])
+    down = (height < FALL_HEIGHT_M) | (tilt > FALL_TILT_DEG)
+    fell = bool(down.any())
+    end = t[np.argmax(down)] if fell else t[-1]
+    walk_end = min(end, gait.step_times[-1] + p.step_period)
+    strides = np.arange(gait.step_times[0], walk_end + 1e-9, 2 * p.step_period)
+    xy = np.column_stack([np.interp(strides, t, pose[:, i]) for i in range(2)])
+    distance = float(np.linalg.norm(np.diff(xy, axis=0), axis=1).sum()) if len(xy) > 1 else 0.0
+    walked = strides[-1] - strides[0] if len(strides) > 1 else 0.0
+    path = _path_of(p)
+    lateral = lateral_error(path, pose[t <= end, :2])
+    planned_yaw = np.interp(t, gait.times, torso_pose(gait.positions)[:, 2])
+    creep = (pose[:, 2] - planned_yaw)[t <= end]
+    steps_done = max(gait.step_at(walk_end), 1)
+    final = pose[t <= end][-1]
+    summary = {
+        "fell": fell,
+        "fall_time_s": float(end) if fell else None,
+        "duration_s": float(t[-1]),
+        "distance_m": distance,
+        "forward_speed_mps": distance / walked if walked > 0 else 0.0,
+        "planned_speed_mps": p.step_length / p.step_period,
+        "final_pose": [*(float(v) for v in final[:2]), float(np.angle(np.exp(1j * final[2])))],
+        "heading_rad": float(final[2]),
+        "lateral_rmse_m": float(np.sqrt(np.mean(lateral**2))),
+        "lateral_drift_m": float(lateral[-1]),
+        "heading_creep_rad_per_step": float(creep[-1] / steps_done),
+        "max_velocity_ratio": max_velocity_ratio(logs),
+    }
+    if p.curvature != 0:
+        _, radius = fit_circle(pose[t <= end, :2])
+        summary["requested_radius_m"] = 1.0 / abs(p.curvature)
+        summary["fitted_radius_m"] = radius
+    return summary
+
+
+def _path_of(p: GaitParams) -> PathSpec:
+    if p.curvature == 0:
+        return PathSpec(kind="straight")
+    return PathSpec(kind="arc", radius=1.0 / abs(p.curvature),
+                    turn="left" if p.curvature > 0 else "right")

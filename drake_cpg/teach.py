@@ -1,0 +1,155 @@
+"""Teaching the CPG layer: the teacher gait's joint trajectories over one gait period become the
+LCPGNNs' teaching signals, learned by the two-stage algorithm as one coupled set.
+
+What is taught (one coupled set sharing one rhythm, `drake_cpg.cpg.layer` names):
+- every motor that moves in the straight teacher gait: its angle over the period (rad);
+- `turn:<motor>`: for every motor that moves differently on the taught left arc, its angle
+  there minus on the straight walk (rad);
+- `load_balance`: (f_L − f_R)/(f_L + f_R) of the straight teacher replayed in simulation.
+Motors that do not move get a network of zero amplitude holding their angle.
+
+The set's metrics record what the default policy mapping needs: the curvature the taught arc
+really walked (`taught_curvature`, 1/m, from a circle fitted to the replayed torso path), the
+straight teacher's simulated speed (`teacher_speed_mps`) and that of the learned CPG itself
+(`cpg_speed_mps`, from a straight walk with the default policy).
+"""
+
+# No `from __future__ import annotations`: TeachConfig is loaded by yaml_load_typed.
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from drake_cpg.cpg import network
+from drake_cpg.cpg.layer import LOAD_NETWORK, TURN_PREFIX, mirror
+from drake_cpg.cpg.learning import TwoStageConfig
+from drake_cpg.cpg.signals import TeachingSignal, make_signal
+from drake_cpg.cpg.train import LearnResult, learn_two_stage
+from drake_cpg.errors import InputError
+from drake_cpg.gait.params import GaitParams, arc_params
+from drake_cpg.gait.replay import replay_teacher
+from drake_cpg.gait.teacher import GaitPeriod, make_teacher_gait
+from drake_cpg.io import require_finite
+from drake_cpg.nao.joints import MOTORS
+from drake_cpg.walk import WalkScenario, run_walk
+
+CALIBRATION_WALK_S = 10.0  # straight CPG walk that measures the learned gait's speed (s)
+TEACHING_REPEATS = 3  # periods in the teaching recording
+STILL_RAD = 1e-4  # a motor whose angle spans less than this over the period does not move
+
+
+@dataclass
+class TeachConfig:
+    """How the default CPG is taught."""
+
+    gait: GaitParams = field(default_factory=lambda: GaitParams(num_steps=24))
+    # Radius of the taught left arc (m): the `turn` network's pattern.
+    turn_radius: float = 1.0
+    # 1 % per joint (the layer must match its teacher within 3 %) and at most 10 harmonics
+    # keep the set small: every neuron is integrated at every plant step.
+    learning: TwoStageConfig = field(default_factory=lambda: TwoStageConfig(
+        error_target=0.01, max_neurons=10))
+    # Teaching periods the learner may consume.
+    max_periods: float = 200.0
+
+    def validate(self) -> None:
+        self.gait.validate()
+        require_finite("turn_radius", self.turn_radius, lo=0.2, hi=20.0)
+        require_finite("max_periods", self.max_periods, lo=2.0, hi=10000.0)
+
+
+@dataclass
+class TeachResult:
+    network: network.LcpgnnSet
+    period: GaitPeriod  # the straight teacher's period that was taught
+    signal: TeachingSignal  # the teaching recording (three periods)
+    learned: LearnResult  # the two-stage run on it
+    errors: dict[str, float]  # relative RMS error of free-running regeneration per column
+    summary: dict
+
+
+def load_balance(foot_forces: np.ndarray) -> np.ndarray:
+    """(f_L − f_R)/(f_L + f_R) per sample, 0 where neither foot carries weight."""
+    f = np.asarray(foot_forces, dtype=float)
+    total = f.sum(axis=1)
+    out = np.zeros(len(f))
+    loaded = total > 1.0
+    out[loaded] = (f[loaded, 0] - f[loaded, 1]) / total[loaded]
+    return out
+
+
+def teach(config: TeachConfig | None = None, progress=None) -> TeachResult:
+    """Builds the teaching signals from the teacher gaits and learns the CPG network set.
+    `progress(message)` is called before each long stage."""
+    config = config or TeachConfig()
+    config.validate()
+    say = progress or (lambda _msg: None)
+    wall = time.perf_counter()
+    say("planning the straight and the arc teacher gaits")
+    straight = make_teacher_gait(config.gait)
+    arc = make_teacher_gait(arc_params(config.turn_radius, config.gait))
+    period, arc_period = straight.period(), arc.period()
+    if abs(period.start - arc_period.start) > 1e-9:
+        raise InputError("the straight and arc teachers' periods are not aligned")
+    say("replaying both teachers in simulation")
+    replay_s = period.start + period.duration + 0.1
+    run = replay_teacher(straight, duration=replay_s)
+    arc_run = replay_teacher(arc, duration=arc.times[-1])
+    for name, r in (("straight", run), ("arc", arc_run)):
+        if r.summary["fell"]:
+            raise InputError(f"the {name} teacher gait falls in simulation; cannot teach it")
+    balance = np.interp(period.start + period.t, run.logs.t, load_balance(
+        run.logs["foot_forces"]))
+
+    moving = [j for j, m in enumerate(MOTORS) if np.ptp(period.angles[:, j]) > STILL_RAD]
+    delta = arc_period.angles - period.angles
+    turning = [j for j in range(len(MOTORS)) if np.ptp(delta[:, j]) > STILL_RAD]
+    # A turn pattern needs its mirror motor's for the right turns.
+    turning = sorted(set(turning) | {MOTORS.index(mirror(MOTORS[j])[0]) for j in turning})
+    names = ([MOTORS[j] for j in moving] + [TURN_PREFIX + MOTORS[j] for j in turning]
+             + [LOAD_NETWORK])
+    values = np.vstack([period.angles[:, moving].T, delta[:, turning].T, balance])
+    say(f"learning {len(names)} networks (two-stage)")
+    # The learner wants a recording of several periods (it finds the period itself): the
+    # periodic teaching signal three times over.
+    reps = TEACHING_REPEATS
+    t3 = np.concatenate([period.t[:-1] + k * period.duration for k in range(reps)]
+                        + [[reps * period.duration]])
+    v3 = np.hstack([np.tile(values[:, :-1], reps), values[:, -1:]])
+    signal = make_signal(t3, v3, names)
+    learned = learn_two_stage(signal, config.learning, config.max_periods)
+    net = learned.network
+    for j, m in enumerate(MOTORS):
+        if j not in moving:
+            net.networks.append(network.OutputNetwork(
+                name=m, offset=float(period.angles[0, j]), neurons=[network.Neuron(1.0, 0.0,
+                                                                                   0.0)]))
+            net.couplings.append(network.Coupling(source=0, target=len(net.networks) - 1))
+    taught_radius = arc_run.summary["fitted_radius_m"]
+    net.metrics.update({
+        "teacher_speed_mps": float(run.summary["forward_speed_mps"]),
+        "taught_curvature": 1.0 / float(taught_radius),
+        "requested_turn_radius_m": float(config.turn_radius),
+        "gait_period_s": float(period.duration),
+    })
+    network.validate(net)
+    say("walking the learned CPG to measure its speed")
+    walk = run_walk(WalkScenario(simulation_duration=CALIBRATION_WALK_S), net=net)
+    if walk.summary["fell"]:
+        raise InputError("the learned CPG falls walking straight; not saving it")
+    net.metrics["cpg_speed_mps"] = float(walk.summary["forward_speed_mps"])
+    errors = dict(zip(names, map(float, learned.errors), strict=True))
+    summary = {
+        "frequency_hz": learned.frequency_hz,
+        "gait_period_s": period.duration,
+        "networks": len(net.networks),
+        "neurons": int(sum(len(n.neurons) for n in net.networks)),
+        "max_relative_rms_error": max(errors.values()),
+        "worst_column": max(errors, key=errors.get),
+        "teacher_speed_mps": net.metrics["teacher_speed_mps"],
+        "cpg_speed_mps": net.metrics["cpg_speed_mps"],
+        "taught_radius_m": float(taught_radius),
+        "wall_s": time.perf_counter() - wall,
+    }
+    return TeachResult(net, period, signal, learned, errors, summary)

@@ -1,0 +1,101 @@
+"""What a walking run achieved, from its logs: pose, distance, speed, path error, payoff."""
+
+import math
+
+import numpy as np
+
+from drake_cpg.hldu.paths import PathSpec, fit_circle, lateral_error, progress, sample
+from drake_cpg.mlr.payoff import PayoffConfig, payoff
+from drake_cpg.nao.world import GRAVITY
+from drake_cpg.stand import (
+    FALL_HEIGHT_M,
+    FALL_TILT_DEG,
+    RunLogs,
+    max_velocity_ratio,
+    torso_height_and_tilt,
+    torso_pose,
+)
+
+NAO_MASS_KG = 5.30535
+
+
+def fall_time(t: np.ndarray, plant_state: np.ndarray) -> float | None:
+    height, tilt = torso_height_and_tilt(plant_state)
+    down = np.flatnonzero((height < FALL_HEIGHT_M) | (tilt > FALL_TILT_DEG))
+    return float(t[down[0]]) if down.size else None
+
+
+def summarise_walk(logs: RunLogs, path: PathSpec, duration: float, wall: float,
+                   payoff_config: PayoffConfig | None = None, settle_s: float = 1.0) -> dict:
+    """The walk's figures. Speed, path error and circle fit use the samples after `settle_s`
+    (gait onset) and before a fall."""
+    t, state = logs.t, logs["plant_state"]
+    pose = torso_pose(state)
+    xy, yaw = pose[:, :2], pose[:, 2]
+    fell_at = fall_time(t, state)
+    upright = t < fell_at if fell_at is not None else np.ones_like(t, dtype=bool)
+    walking = upright & (t >= min(settle_s, t[-1] / 2))
+    tw, xyw = t[walking], xy[walking]
+    s = progress(path, xyw)
+    span = float(tw[-1] - tw[0]) if len(tw) > 1 else 0.0
+    lateral = lateral_error(path, xyw)
+    radius = math.inf
+    if path.kind == "arc" and len(xyw) > 10:
+        radius = fit_circle(xyw)[1]
+    foot_total = logs["foot_forces"].sum(axis=1)
+    return {
+        "fell": fell_at is not None,
+        "fell_at_s": fell_at,
+        "duration_s": float(duration),
+        "distance_m": float(np.linalg.norm(np.diff(xy[upright], axis=0), axis=1).sum()),
+        "forward_speed_mps": float((s[-1] - s[0]) / span) if span > 0 else 0.0,
+        "final_pose": [float(xy[-1, 0]), float(xy[-1, 1]), float(yaw[-1])],
+        "lateral_rmse_m": float(np.sqrt(np.mean(lateral**2))) if len(lateral) else math.nan,
+        "lateral_drift_m": float(lateral[-1]) if len(lateral) else math.nan,
+        "fitted_radius_m": radius if path.kind == "arc" else None,
+        "payoff": payoff(t, xy, logs["gyro"], foot_total, path, NAO_MASS_KG * GRAVITY,
+                         fell_at, payoff_config),
+        "max_velocity_ratio": max_velocity_ratio(logs),
+        "realtime_factor": float(duration / wall) if wall > 0 else math.inf,
+    }
+
+
+def plot_walk(logs: RunLogs, path: PathSpec, path_out, joints: list[int] | None = None,
+              title: str = "NAO walking") -> None:
+    """Top-down torso path with the commanded one; desired and measured joint angles."""
+    from drake_cpg.nao.joints import MOTORS
+    from drake_cpg.viz import save_figure
+
+    joints = joints if joints is not None else [MOTORS.index(m) for m in (
+        "LHipPitch", "LKneePitch", "LAnklePitch", "LHipRoll", "LHipYawPitch", "RShoulderPitch")]
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(12, 7))
+    grid = fig.add_gridspec(len(joints), 2, width_ratios=[1.1, 1.4])
+    top = fig.add_subplot(grid[:, 0])
+    xy = logs["plant_state"][:, 4:6]
+    reach = max(0.5, float(progress(path, xy).max()) * 1.1)
+    ref = sample(path, np.linspace(0, reach, 400))
+    top.plot(ref[:, 0], ref[:, 1], "k--", lw=1, label="commanded path")
+    top.plot(xy[:, 0], xy[:, 1], lw=2, label="torso")
+    top.plot(xy[-1, 0], xy[-1, 1], "o")
+    top.set_aspect("equal", adjustable="datalim")
+    top.set_xlabel("x (m)")
+    top.set_ylabel("y (m)")
+    top.grid(alpha=0.3)
+    top.legend(loc="best", fontsize=8)
+    top.set_title(title)
+    desired, measured = logs["desired_state"], logs["estimated_state"]
+    ax = None
+    for row, j in enumerate(joints):
+        ax = fig.add_subplot(grid[row, 1], sharex=ax)
+        ax.plot(logs.t, desired[:, j], lw=1, label="desired")
+        ax.plot(logs.t, measured[:, j], lw=1, label="measured")
+        ax.set_ylabel(f"{MOTORS[j]}\n(rad)", fontsize=7)
+        ax.tick_params(labelsize=7)
+        ax.grid(alpha=0.3)
+        if row == 0:
+            ax.legend(loc="upper right", fontsize=7, ncol=2)
+    ax.set_xlabel("time (s)")
+    # The figure was not made by viz.new_figure; save it the same way.
+    save_figure(fig, path_out)

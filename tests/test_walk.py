@@ -1,0 +1,159 @@
+"""Walking under the CPG layer: the run, its CLI, bad input, and (slow) the done-when figures."""
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from drake_cpg.cli import main
+from drake_cpg.cpg.layer import LOAD_NETWORK, TURN_MOTOR, TURN_PREFIX
+from drake_cpg.errors import InputError
+from drake_cpg.hldu.paths import PathSpec
+from drake_cpg.mlr.policy import NAMES, Policy
+from drake_cpg.nao.joints import MOTORS
+from drake_cpg.walk import WalkScenario, default_turn, load_network, run_walk
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_packaged_network_is_complete():
+    net = load_network()
+    assert set(MOTORS) | {TURN_PREFIX + TURN_MOTOR, LOAD_NETWORK} <= set(net.names)
+    assert net.metrics["teacher_speed_mps"] > 0.15
+    assert 0.5 < 1.0 / net.metrics["taught_curvature"] < 2.0
+    assert default_turn(1.0, net) == pytest.approx(1.0 / net.metrics["taught_curvature"])
+
+
+def test_short_walk_goes_forward():
+    r = run_walk(WalkScenario(simulation_duration=2.5))
+    assert not r.summary["fell"]
+    assert r.summary["final_pose"][0] > 0.15
+    assert set(r.summary["payoff"]) == {"smoothness", "precision", "speed", "total", "fell"}
+    # Arms swing anti-phase to the legs: left shoulder with the right hip pitch.
+    t = r.logs.t > 1.5
+    q = r.logs["desired_state"][t]
+    lsh, rhip = MOTORS.index("LShoulderPitch"), MOTORS.index("RHipPitch")
+    assert np.corrcoef(q[:, lsh], q[:, rhip])[0, 1] > 0.5
+
+
+def test_same_walk_twice_is_identical():
+    a = run_walk(WalkScenario(simulation_duration=0.6))
+    b = run_walk(WalkScenario(simulation_duration=0.6))
+    for name in a.logs.signals:
+        np.testing.assert_array_equal(a.logs[name], b.logs[name])
+
+
+def test_walk_cli_json_and_plot(tmp_path, capsys):
+    png = tmp_path / "w.png"
+    assert main(["walk", "--duration", "1.0", "--path", "arc", "--radius", "1.0", "--json",
+                 "--plot", str(png), "--set", "gyro_roll_gain=0.1"]) == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    for key in ("fell", "distance_m", "forward_speed_mps", "final_pose", "lateral_rmse_m",
+                "fitted_radius_m", "payoff", "realtime_factor"):
+        assert key in out
+    assert len(out["final_pose"]) == 3
+    assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_policy_file(tmp_path):
+    f = tmp_path / "p.yaml"
+    f.write_text("step_amplitude: 0.8\nturn: 0.2\n")
+    assert main(["walk", "--duration", "0.3", "--policy", str(f)]) == 0
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--path", "arc", "--radius", "0"], "radius must be > 0"),
+    (["--path", "arc", "--radius", "-1"], "radius must be > 0"),
+    (["--set", "wiggle=1"], "unknown policy parameter 'wiggle'"),
+    (["--set", "turn"], "NAME=VALUE"),
+    (["--set", "turn=abc"], "not a number"),
+    (["--set", "frequency_scale=9"], "frequency_scale must be <= 1.5"),
+    (["--set", "step_amplitude=nan"], "step_amplitude must be finite"),
+    (["--duration", "0"], "duration must be > 0"),
+    (["--time-step", "0"], "time step must be > 0"),
+    (["--slope-deg", "50"], "slope_deg must be <= 45"),
+    (["--friction", "-1"], "friction must be > 0"),
+    (["--cpg", "/no/such.yaml"], "network file not found"),
+    (["--policy", "/no/such.yaml"], "config file not found"),
+])
+def test_bad_input_is_one_line_exit_2_and_no_output(tmp_path, capsys, args, message):
+    png = tmp_path / "w.png"
+    assert main(["walk", *args, "--plot", str(png)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err, err
+    assert not png.exists()
+
+
+@pytest.mark.parametrize("text, message", [
+    ("turn: 0.1\nflap: 2\n", "flap"),
+    ("turn: [1, 2]\n", "p.yaml"),
+    ("step_amplitude: 5.0\n", "step_amplitude must be <= 2"),
+])
+def test_malformed_policy_files(tmp_path, capsys, text, message):
+    f = tmp_path / "p.yaml"
+    f.write_text(text)
+    assert main(["walk", "--policy", str(f)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err, err
+
+
+def test_malformed_network_file(tmp_path, capsys):
+    f = tmp_path / "net.yaml"
+    f.write_text("schema_version: 1\nfrequency: -3\n")
+    assert main(["walk", "--cpg", str(f)]) == 2
+    assert "frequency" in capsys.readouterr().err
+
+
+def test_policy_vector_round_trip_and_bounds():
+    p = Policy(turn=0.3, knee_bend=0.05)
+    assert Policy.from_vector(p.vector()) == p
+    assert len(NAMES) == p.vector().size == 11
+    with pytest.raises(InputError, match="11 entries"):
+        Policy.from_vector([1.0, 2.0])
+
+
+def test_example_walk_runs(tmp_path):
+    sys.path.insert(0, str(ROOT / "examples"))
+    try:
+        import walk as example
+    finally:
+        sys.path.pop(0)
+    summary = example.run(radius=1.0, duration=1.0, plot=str(tmp_path / "a.png"))
+    assert not summary["fell"] and (tmp_path / "a.png").exists()
+
+
+# --- the issue's done-when figures (slow) ---------------------------------------------------
+
+@pytest.mark.slow
+def test_twenty_seconds_straight():
+    s = run_walk(WalkScenario(simulation_duration=20.0)).summary
+    assert not s["fell"]
+    assert s["forward_speed_mps"] >= 0.15
+    assert abs(s["lateral_drift_m"]) < 0.1 * s["distance_m"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("radius", [0.5, 1.0, 2.0])
+def test_arcs_with_the_default_mapping(radius):
+    scenario = WalkScenario(path=PathSpec(kind="arc", radius=radius), simulation_duration=20.0)
+    s = run_walk(scenario).summary
+    assert not s["fell"]
+    assert s["fitted_radius_m"] == pytest.approx(radius, rel=0.25)
+
+
+@pytest.mark.slow
+def test_cpg_walk_against_its_teacher():
+    from drake_cpg.walk_benchmarks import teacher_section
+
+    f = teacher_section(12.0).figures
+    assert abs(f["cpg_speed_mps"] - f["teacher_speed_mps"]) <= 0.2 * f["teacher_speed_mps"]
+    assert f["cpg_joint_relative_rms_max"] < 0.03
+
+
+@pytest.mark.slow
+def test_feedback_pathways_raise_the_push_survived():
+    from drake_cpg.walk_benchmarks import largest_push
+
+    assert largest_push(True, 8.0) > largest_push(False, 8.0)
