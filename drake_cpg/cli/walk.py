@@ -12,8 +12,9 @@ from drake_cpg.cli.common import (
 def add_parser(sub) -> None:
     p = sub.add_parser("walk", help="walk NAO along a path with the CPG layer",
                        description="Simulate NAO walking under CPG → LLJ with the sensors fed "
-                       "back. Without a policy file, arcs use the default curvature → turn "
-                       "mapping. Exit 2 on bad input.")
+                       "back. Arcs get the default curvature → turn mapping, to which a "
+                       "policy's own turn is added (scenario use_default_turn: false turns it "
+                       "off). Exit 2 on bad input.")
     add_world_args(p)
     p.add_argument("--path", choices=("straight", "arc"), help="commanded path")
     p.add_argument("--radius", type=float, metavar="R", help="arc radius, m (> 0)")

@@ -1,0 +1,39 @@
+"""Teaching the walking CPG from the teacher gait."""
+
+import numpy as np
+import pytest
+
+from drake_cpg.cpg.layer import LOAD_NETWORK, TURN_PREFIX, CpgLayer
+from drake_cpg.errors import InputError
+from drake_cpg.gait.params import GaitParams
+from drake_cpg.teach import TeachConfig, load_balance, teach
+from drake_cpg.walk import load_network
+
+
+def test_load_balance():
+    f = np.array([[30.0, 10.0], [0.0, 0.2], [0.0, 52.0]])
+    assert load_balance(f) == pytest.approx([0.5, 0.0, -1.0])
+
+
+def test_bad_teach_configs_are_refused():
+    with pytest.raises(InputError, match="turn_radius"):
+        teach(TeachConfig(turn_radius=0.0))
+    with pytest.raises(InputError, match="num_steps"):
+        teach(TeachConfig(gait=GaitParams(num_steps=8)))
+
+
+@pytest.mark.slow
+def test_teach_regenerates_the_packaged_network():
+    result = teach()
+    packaged = load_network()
+    net = result.network
+    assert net.names == packaged.names
+    assert net.frequency == pytest.approx(packaged.frequency, rel=1e-6)
+    for a, b in zip(net.networks, packaged.networks, strict=True):
+        assert [u.amplitude for u in a.neurons] == pytest.approx(
+            [u.amplitude for u in b.neurons], abs=1e-6)
+        assert a.offset == pytest.approx(b.offset, abs=1e-6)
+    # Every joint the walk needs is learned within 1 % (the load expectation is rougher).
+    assert max(e for n, e in result.errors.items() if n != LOAD_NETWORK) < 0.015
+    assert any(n.startswith(TURN_PREFIX) for n in net.names)
+    CpgLayer(net)  # the layer accepts what teach writes
