@@ -107,10 +107,12 @@ def feedback_section(duration: float, quick: bool) -> Section:
     pushes = PUSHES_NS[:2] if quick else PUSHES_NS
     conditions = [("slope_deg", s) for s in ((3.0,) if quick else (-6.0, -3.0, 3.0, 6.0))] + \
         [("friction", m) for m in ((0.5,) if quick else (0.6, 0.4, 0.3))]
-    rows = [["largest forward push survived (N·s, 0.1 s at t = 3 s)",
+    rows = [[f"walks {duration:g} s on flat ground, no push",
+             *("yes" if _survives(fb, duration) else "no" for fb in (True, False))],
+            ["largest forward push survived (N·s, 0.1 s at t = 3 s)",
              *(f"{largest_push(fb, duration, pushes):g}" for fb in (True, False))]]
-    figures = {"push_survived_feedback_on_Ns": float(rows[0][1]),
-               "push_survived_feedback_off_Ns": float(rows[0][2])}
+    figures = {"push_survived_feedback_on_Ns": float(rows[1][1]),
+               "push_survived_feedback_off_Ns": float(rows[1][2])}
     for key, value in conditions:
         label = f"slope {value:+g}°" if key == "slope_deg" else f"friction μ = {value:g}"
         ok = [_survives(fb, duration, **{key: value}) for fb in (True, False)]
@@ -121,7 +123,7 @@ def feedback_section(duration: float, quick: bool) -> Section:
         columns=["test", "feedback on", "feedback off"], rows=rows, figures=figures,
         notes=("Straight walks with the default policy. Pushes are tried in increasing order "
                f"({', '.join(f'{p:g}' for p in pushes)} N·s); the figure is the largest "
-               "survived before the first fall."),
+               "survived before the first fall (0: the first one already fells it)."),
     )
 
 

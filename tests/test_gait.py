@@ -1,6 +1,7 @@
 """The teacher gait's pattern generator: footsteps, ZMP preview, swing, IK, period, bad input."""
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -176,7 +177,8 @@ def test_period_is_two_steps_and_periodic():
     # The legs move a lot within it, and the arms swing.
     assert np.ptp(p.angles[:, MOTORS.index("LKneePitch")]) > 0.2
     assert np.ptp(p.angles[:, MOTORS.index("LShoulderPitch")]) > 0.2
-    with pytest.raises(InputError, match="num_steps >= 16"):
+    need = 9 + math.ceil(SHORT.preview_horizon / SHORT.step_period)
+    with pytest.raises(InputError, match=f"num_steps >= {need}"):
         make_teacher_gait(SHORT).period()
 
 
@@ -210,7 +212,7 @@ def test_initial_positions_stand_on_the_ground(gait):
 
 @pytest.mark.parametrize("change, message", [
     (dict(step_length=0.3), "step 1 .*_sole target.*step_length"),
-    (dict(step_length=0.09), "step 2 .*l_sole"),
+    (dict(step_length=0.1), "step 2 .*l_sole"),
     (dict(com_height=0.35), "settling.*com_height"),
     (dict(com_height=0.2), "settling.*LKneePitch .* upper limit"),
 ])

@@ -11,7 +11,7 @@ from drake_cpg.stand import torso_pose
 
 def test_short_replay_walks_forward_from_the_gaits_first_frame():
     gait = make_teacher_gait(GaitParams(num_steps=10, settle_time=0.4))
-    r = replay_teacher(gait, duration=2.5)
+    r = replay_teacher(gait, duration=3.0)
     s = r.summary
     assert not s["fell"]
     assert s["distance_m"] > 0.25 and s["forward_speed_mps"] > 0.15

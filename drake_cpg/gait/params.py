@@ -17,12 +17,16 @@ class GaitParams:
 
     Every step advances the walking line by step_length and turns it by
     curvature·step_length rad; the last step closes the feet side by side.
+
+    The defaults keep the motors near NAO's velocity limits (the straight walk peaks at 1.03×
+    the hip pitch limit): long, low, quick-landing steps (docs/gait.md, "Within the motor
+    limits"). Quicker steps walk faster but need up to twice the motors' speed.
     """
 
     # Advance of the walking line per step (m); one stride (same foot) is two steps.
-    step_length: float = 0.06
+    step_length: float = 0.07
     # Duration of one step (s): double support, then single support while one foot swings.
-    step_period: float = 0.25
+    step_period: float = 0.38
     # Lateral distance between the two sole centres (m).
     step_width: float = 0.10
     # Height of the whole-body centre of mass above the ground (m), the LIPM height.
@@ -30,13 +34,13 @@ class GaitParams:
     # Curvature of the walking line (1/m, + = turning left); radius = 1/curvature.
     curvature: float = 0.0
     # Fraction of each step spent on both feet (dimensionless, 0–0.9).
-    double_support_ratio: float = 0.25
+    double_support_ratio: float = 0.10
     # Peak lift of the swing sole above the ground (m).
-    swing_height: float = 0.02
+    swing_height: float = 0.015
     # Last fraction of the single support in which the swing sole, already over its footstep,
-    # only comes down (dimensionless, 0–0.5). 0.2 walks straighter and survives harsher
-    # parameters but under-turns arcs (docs/gait.md); 0 lands while still moving.
-    landing_ratio: float = 0.0
+    # only comes down (dimensionless, 0–0.5). Long steps fall without it; more than about 0.2
+    # under-turns arcs (docs/gait.md); 0 lands while still moving.
+    landing_ratio: float = 0.12
     # ZMP reference forward of the stance sole origin (the ankle), in the sole frame (m).
     zmp_offset_x: float = 0.015
     # ZMP reference inward of the stance sole origin (towards the other foot) (m).

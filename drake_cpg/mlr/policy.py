@@ -12,7 +12,7 @@
 | 7 | gyro_pitch_gain  | rad per rad/s | 0.05    | torso pitch rate → ankle pitch               |
 | 8 | gyro_roll_gain   | rad per rad/s | 0.05    | torso roll rate → ankle roll                 |
 | 9 | heading_gain     | 1/rad         | 5       | integrated yaw-rate error → turn             |
-|10 | phase_reset_gain | rad/s         | 2       | foot loading → rhythm entrainment            |
+|10 | phase_reset_gain | rad/s         | 1       | foot loading → rhythm entrainment            |
 
 A negative turn plays the taught pattern half a cycle later: the mirror arc, to the right.
 The feedback gains (7–10) act only with the feedback pathways switched on.
@@ -41,7 +41,7 @@ class Policy:
     gyro_pitch_gain: float = 0.05
     gyro_roll_gain: float = 0.05
     heading_gain: float = 5.0
-    phase_reset_gain: float = 2.0
+    phase_reset_gain: float = 1.0
 
     def validate(self) -> "Policy":
         for name, (lo, hi) in BOUNDS.items():
