@@ -162,7 +162,8 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
         builder.Connect(pusher.get_output_port(), nao.plant.get_applied_spatial_force_input_port())
     if meshcat is not None:
         AddMeshcat(builder, nao, meshcat)
-    logs = add_logs(builder, nao, sensors, {"desired_state": cpg.desired_state_output})
+    logs = add_logs(builder, nao, sensors, {"desired_state": cpg.desired_state_output,
+                                            "rhythm_phase": cpg.rhythm_phase_output})
     # Start in the posture the CPG commands at t = 0 (its offsets, before the onset).
     start = CpgLayer(net, scenario.feedback_pathways, scenario.onset_s)
     ctx = start.CreateDefaultContext()

@@ -5,14 +5,17 @@ import dataclasses
 import time
 
 import numpy as np
-from pydrake.systems.analysis import Simulator
-from pydrake.systems.primitives import TrajectorySource
+from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput, TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
 from drake_cpg.benchmarks import Section
+from drake_cpg.cpg.layer import CpgLayer
 from drake_cpg.cpg.signals import make_signal, relative_rms_error
 from drake_cpg.diagrams import MakeBarePlantDiagram
 from drake_cpg.gait.teacher import make_teacher_gait
+from drake_cpg.mlr.policy import Policy
 from drake_cpg.nao.joints import MOTORS
 from drake_cpg.teach import TeachConfig
 from drake_cpg.walk import WalkScenario, load_network, run_walk
@@ -47,18 +50,27 @@ def cost_section(duration: float) -> Section:
     )
 
 
-def teacher_section(duration: float) -> Section:
-    net = load_network()
-    period_s = net.metrics["gait_period_s"]
-    walk = run_walk(WalkScenario(simulation_duration=duration, feedback_pathways=False), net=net)
-    teacher = make_teacher_gait(TeachConfig().gait).period()
-    # The CPG's free-running targets over its last periods against one teacher period.
-    logs = walk.logs
-    keep = logs.t >= logs.t[-1] - 4 * period_s
-    t = logs.t[keep]
-    grid = np.linspace(t[0], t[-1], 400 * 4)
-    regenerated = np.array([np.interp(grid, t, logs["desired_state"][keep, j])
-                            for j in range(len(MOTORS))])
+def free_running_targets(net, duration: float):
+    """The CPG layer alone, feedback off, no onset, default policy: (t, motor targets (N, 25))
+    sampled every 5 ms."""
+    builder = DiagramBuilder()
+    cpg = builder.AddNamedSystem("cpg", CpgLayer(net, feedback=False, onset_s=0.0))
+    for port, value in ((cpg.policy_input, Policy().vector()), (cpg.gyro_input, np.zeros(3)),
+                        (cpg.foot_forces_input, np.zeros(2)),
+                        (cpg.yaw_rate_command_input, [0.0])):
+        builder.Connect(builder.AddSystem(ConstantVectorSource(value)).get_output_port(), port)
+    log = LogVectorOutput(cpg.desired_state_output, builder, 0.005)
+    diagram = builder.Build()
+    sim = Simulator(diagram)
+    ApplySimulatorConfig(WalkScenario().simulator, sim)
+    sim.AdvanceTo(duration)
+    data = log.FindLog(sim.get_context())
+    return data.sample_times(), data.data()[:len(MOTORS)].T
+
+
+def _against_teacher(t, targets, teacher, period_s) -> tuple[np.ndarray, list[int]]:
+    """Per moving joint: relative RMS error of `targets` (uniform t, several periods) against
+    two teacher periods (best phase shift)."""
     moving = [j for j in range(len(MOTORS)) if np.ptp(teacher.angles[:, j]) > 1e-4]
     reference = make_signal(np.concatenate([teacher.t[:-1], teacher.t[:-1] + period_s,
                                             [2 * period_s]]),
@@ -66,21 +78,55 @@ def teacher_section(duration: float) -> Section:
                                        teacher.angles[:-1, moving].T,
                                        teacher.angles[-1:, moving].T]),
                             [MOTORS[j] for j in moving])
-    errors = relative_rms_error(grid, regenerated[moving], reference, period_s)
+    return relative_rms_error(t, targets[:, moving].T, reference, period_s), moving
+
+
+def teacher_section(duration: float) -> Section:
+    net = load_network()
+    period_s = net.metrics["gait_period_s"]
+    teacher = make_teacher_gait(TeachConfig().gait).period()
+    t_free, free = free_running_targets(net, 6 * period_s)
+    keep = t_free >= 2 * period_s  # past the first periods
+    free_err, moving = _against_teacher(t_free[keep] - t_free[keep][0], free[keep], teacher,
+                                        period_s)
+    walk = run_walk(WalkScenario(simulation_duration=duration), net=net)
+    # In the walk, on the time axis of the CPG's own rhythm: entrainment by the feet shifts
+    # its tempo, and the feedback pathways add their corrections.
+    logs = walk.logs
+    last = logs.t >= logs.t[-1] - 4 * period_s
+    rhythm = np.unwrap(logs["rhythm_phase"][last, 0])
+    tau = (rhythm - rhythm[0]) / net.frequency  # s of the taught rhythm
+    grid = np.linspace(0.0, tau[-1], 1600)
+    in_walk = np.array([np.interp(grid, tau, logs["desired_state"][last, j])
+                        for j in range(len(MOTORS))]).T
+    walk_err, _ = _against_teacher(grid, in_walk, teacher, period_s)
+    tempo = (rhythm[-1] - rhythm[0]) / (logs.t[last][-1] - logs.t[last][0]) / net.frequency
     speed, teacher_speed = walk.summary["forward_speed_mps"], net.metrics["teacher_speed_mps"]
-    worst = int(np.argmax(errors))
+
+    def worst(err):
+        k = int(np.argmax(err))
+        return f"{err[k]:.2%} ({MOTORS[moving[k]]})"
+
     return Section(
         title="The CPG walk against its teacher",
-        columns=["figure", "teacher", "CPG (feedback off)", "difference"],
+        columns=["figure", "teacher", "CPG", "difference"],
         rows=[["forward speed (m/s)", f"{teacher_speed:.3f}", f"{speed:.3f}",
                f"{(speed - teacher_speed) / teacher_speed:+.1%}"],
-              ["joint targets, relative RMS (worst joint)", "—",
-               f"{errors[worst]:.2%} ({MOTORS[moving[worst]]})", "—"]],
+              ["rhythm frequency in the walk (Hz)", f"{net.frequency / (2 * np.pi):.4f}",
+               f"{tempo * net.frequency / (2 * np.pi):.4f}", f"{tempo - 1:+.1%}"],
+              ["joint targets, free-running CPG: relative RMS, worst joint", "—",
+               worst(free_err), "—"],
+              ["joint targets in the walk (feedback on): relative RMS, worst joint", "—",
+               worst(walk_err), "—"]],
         figures={"cpg_speed_mps": speed, "teacher_speed_mps": teacher_speed,
-                 "cpg_joint_relative_rms_max": float(errors.max())},
-        notes=(f"{duration:g} s walks. Joint error: the CPG layer's targets over its last two "
-               "periods against the teacher's (best phase shift), per moving joint, RMS over "
-               "the teacher's RMS about its mean."),
+                 "cpg_tempo_ratio": float(tempo),
+                 "cpg_joint_relative_rms_max": float(free_err.max()),
+                 "cpg_walk_joint_relative_rms_max": float(walk_err.max())},
+        notes=(f"{duration:g} s walks, feedback on. Joint error per moving joint: RMS of the "
+               "CPG's targets minus the teacher's over two periods (best phase shift), over the "
+               "teacher's RMS about its mean. Free-running: the CPG layer alone (no robot, "
+               "feedback off). In the walk: its targets on its rhythm's own time axis, "
+               "feedback corrections included."),
     )
 
 
