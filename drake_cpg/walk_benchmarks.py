@@ -13,7 +13,12 @@ from pydrake.trajectories import PiecewisePolynomial
 from drake_cpg.benchmarks import Section
 from drake_cpg.cpg.layer import CpgLayer
 from drake_cpg.cpg.signals import make_signal, relative_rms_error
-from drake_cpg.diagrams import MakeBarePlantDiagram
+from drake_cpg.diagrams import (
+    AddNaoWithLlj,
+    ConnectDesiredState,
+    MakeBarePlantDiagram,
+    add_logs,
+)
 from drake_cpg.gait.teacher import make_teacher_gait
 from drake_cpg.mlr.policy import Policy
 from drake_cpg.nao.joints import MOTORS
@@ -23,30 +28,55 @@ from drake_cpg.walk import WalkScenario, load_network, run_walk
 PUSHES_NS = (0.5, 1.0, 1.5, 2.0, 2.5, 3.0)  # forward pushes tried while walking, N·s
 
 
-def cost_section(duration: float) -> Section:
-    scenario = WalkScenario(simulation_duration=duration)
-    walk = run_walk(scenario)
-    # The bare plant replays the same desired motor state from a TrajectorySource.
-    logs = walk.logs
-    source = TrajectorySource(PiecewisePolynomial.FirstOrderHold(logs.t, logs["desired_state"].T))
-    bare = MakeBarePlantDiagram(scenario.world, scenario.llj, source)
-    plant = bare.GetSubsystemByName("nao_plant")
-    plant.SetDefaultPositions(logs["plant_state"][0][:plant.num_positions()])
-    sim = Simulator(bare)
+def _realtime_factor(diagram, duration: float, config=None) -> float:
+    sim = Simulator(diagram)
+    if config is not None:
+        ApplySimulatorConfig(config, sim)
     sim.Initialize()
     start = time.perf_counter()
     sim.AdvanceTo(duration, interruptible=False)
-    bare_rtf = duration / (time.perf_counter() - start)
+    return duration / (time.perf_counter() - start)
+
+
+def cost_section(duration: float) -> Section:
+    """The walk, and the same plant replaying the walk's own targets with less around it."""
+    scenario = WalkScenario(simulation_duration=duration)
+    walk = run_walk(scenario)
+    logs = walk.logs
+    targets = PiecewisePolynomial.FirstOrderHold(logs.t, logs["desired_state"].T)
+
+    def start_as_the_walk(plant):
+        plant.SetDefaultPositions(logs["plant_state"][0][:plant.num_positions()])
+
+    bare = MakeBarePlantDiagram(scenario.world, scenario.llj, TrajectorySource(targets))
+    start_as_the_walk(bare.GetSubsystemByName("nao_plant"))
+    builder = DiagramBuilder()
+    nao, sensors, llj = AddNaoWithLlj(builder, scenario.world, scenario.llj)
+    source = builder.AddNamedSystem("targets", TrajectorySource(targets))
+    ConnectDesiredState(builder, nao, llj, source.get_output_port())
+    add_logs(builder, nao, sensors, {"desired_state": source.get_output_port()})
+    start_as_the_walk(nao.plant)
+    without_cpg = builder.Build()
+    bare_rtf = _realtime_factor(bare, duration)
+    replay_rtf = _realtime_factor(without_cpg, duration, scenario.simulator)
     walk_rtf = walk.summary["realtime_factor"]
     return Section(
         title="Walking: the whole controller vs the bare plant",
         columns=["diagram", "realtime factor", "cost vs bare plant"],
         rows=[["bare plant replaying the CPG's targets (TrajectorySource, all C++)",
                f"{bare_rtf:.2f}×", "1.00"],
-              ["CPG layer + LLJ + sensors + loggers", f"{walk_rtf:.2f}×",
+              ["+ LLJ, sensors and loggers, same targets (no CPG)", f"{replay_rtf:.2f}×",
+               f"{bare_rtf / replay_rtf:.2f}"],
+              ["CPG layer + LLJ + sensors + loggers (the walk)", f"{walk_rtf:.2f}×",
                f"{bare_rtf / walk_rtf:.2f}"]],
-        figures={"walk_realtime_factor": walk_rtf, "bare_plant_realtime_factor": bare_rtf},
-        notes=f"{duration:g} s of straight walking at the default 1 ms step, measured in one run.",
+        figures={"walk_realtime_factor": walk_rtf, "bare_plant_realtime_factor": bare_rtf,
+                 "walk_without_cpg_realtime_factor": replay_rtf},
+        notes=(f"{duration:g} s of straight walking at the default 1 ms step, all measured in "
+               "one run; the replays start from the walk's first state and replay its logged "
+               "targets (100 Hz, first-order hold). The difference between the last two rows "
+               "is the CPG layer: one Python system with about 250 o-neurons, evaluated once "
+               "per step for its targets and twice per step (second-order Runge-Kutta) for "
+               "its derivatives."),
     )
 
 

@@ -168,6 +168,9 @@ def CpgLayer_(T):
                                     0.0) * st.turn_sign[:, None]
             self._turn_r_off = np.where(has_r, a.offset[st.turn_right], 0.0) * st.turn_sign
             self._load_w = self._W[st.load]
+            # One product gives every wave and its rate: rows [motor waves; left turn; right
+            # turn] against the columns [x, ẋ].
+            self._readout = np.vstack([self._W[st.motor_network], self._turn_l, self._turn_r])
             # On the cycle x_i = √μ cos(R_i θ − φ_i): ∂x_i/∂θ = −R_i y_i.
             self._load_slope_w = -self._load_w * a.ratio
             self.policy_input = self.DeclareVectorInputPort("policy", len(POLICY_NAMES))
@@ -247,16 +250,17 @@ def CpgLayer_(T):
             policy = self.policy_input.Eval(context)
             ramp = self._ramp(context)
             a, st = self.arrays, self.structure
-            scale = np.array([1.0, policy[P["step_amplitude"]], policy[P["lateral_sway"]],
-                              policy[P["arm_swing"]]])[st.scale_class] * ramp
-            q = (a.offset + scale * (self._W @ x))[st.motor_network]
-            qd = (scale * (self._W @ dx))[st.motor_network]
+            n = len(MOTORS)
+            scale = (np.array([1.0, policy[P["step_amplitude"]], policy[P["lateral_sway"]],
+                               policy[P["arm_swing"]]])[st.scale_class] * ramp)[st.motor_network]
+            waves = self._readout @ np.stack([x, dx], axis=1)  # (3·25, 2)
             # Turning: the taught pattern, or its mirror half a cycle later.
             turn = self._turn(policy, psi)
             left, right = np.maximum(turn, 0.0) * ramp, np.maximum(-turn, 0.0) * ramp
-            w = left * self._turn_l + right * self._turn_r
-            q += left * self._turn_l_off + right * self._turn_r_off + w @ x
-            qd += w @ dx
+            q = (a.offset[st.motor_network] + scale * waves[:n, 0]
+                 + left * (self._turn_l_off + waves[n:2 * n, 0])
+                 + right * (self._turn_r_off + waves[2 * n:, 0]))
+            qd = scale * waves[:n, 1] + left * waves[n:2 * n, 1] + right * waves[2 * n:, 1]
             # Posture.
             bend = policy[P["knee_bend"]]
             q[st.hip_pitch] += policy[P["torso_pitch"]] - 0.5 * bend

@@ -46,5 +46,6 @@ def sections(quick: bool) -> list[Section]:
         notes=(f"Realtime factor (simulated s per wall s) of {duration:g} s of standing, SAP, "
                "point contact. The bare plant replays the same desired pose into the plant's "
                "implicit PD from a ConstantVectorSource; the full diagram adds the IMU, foot "
-               "pressure, encoders, the LLJ PID (Python, integral state) and 100 Hz loggers."),
+               "pressure, encoders, the LLJ PID (C++ primitives, integral state) and 100 Hz "
+               "loggers."),
     )]
