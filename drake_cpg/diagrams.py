@@ -122,7 +122,6 @@ class StandingDiagram:
     nao: NaoHandles
     sensors: NaoSensors
     llj: LljHandles
-    desired: np.ndarray  # desired motor state (50,)
     logs: dict[str, VectorLogSink] = field(default_factory=dict)
 
 
@@ -145,7 +144,7 @@ def MakeStandingDiagram(world: WorldConfig, llj: LljConfig, push: PushConfig | N
     if meshcat is not None:
         AddMeshcat(builder, nao, meshcat)
     logs = add_logs(builder, nao, sensors, {"desired_state": source.get_output_port()})
-    return StandingDiagram(builder.Build(), nao, sensors, llj_h, desired, logs)
+    return StandingDiagram(builder.Build(), nao, sensors, llj_h, logs)
 
 
 def add_logs(builder, nao: NaoHandles, sensors: NaoSensors, extra: dict) -> dict:
@@ -171,7 +170,6 @@ class JointLoopDiagram:
     diagram: Diagram
     nao: NaoHandles
     pid: JointPid
-    desired: np.ndarray
 
 
 def MakeJointLoopDiagram(llj: LljConfig | None = None, *, time_step: float = 0.0,
@@ -203,7 +201,7 @@ def MakeJointLoopDiagram(llj: LljConfig | None = None, *, time_step: float = 0.0
     source = builder.AddNamedSystem("desired_pose", ConstantVectorSource(desired))
     ConnectDesiredState(builder, nao, llj_h, source.get_output_port())
     builder.ExportOutput(nao.plant.get_state_output_port(), "nao.state")
-    return JointLoopDiagram(builder.Build(), nao, llj_h.pid, desired)
+    return JointLoopDiagram(builder.Build(), nao, llj_h.pid)
 
 
 def joint_loop_equilibrium(loop: JointLoopDiagram):

@@ -57,8 +57,7 @@ def MakeTeacherDiagram(gait: TeacherGait, world: WorldConfig, llj: LljConfig,
     if meshcat is not None:
         AddMeshcat(builder, nao, meshcat)
     logs = add_logs(builder, nao, sensors, {"desired_state": source.get_output_port()})
-    desired = np.concatenate([gait.motor_angles[0], gait.motor_rates[0]])
-    return StandingDiagram(builder.Build(), nao, sensors, llj_h, desired, logs)
+    return StandingDiagram(builder.Build(), nao, sensors, llj_h, logs)
 
 
 @dataclass

@@ -26,7 +26,7 @@ from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort, Va
 from pydrake.systems.primitives import MatrixGain
 from pydrake.systems.sensors import Accelerometer, Gyroscope
 
-from drake_cpg.nao.joints import FSRS, IMU_ACCEL_FRAME, IMU_GYRO_FRAME, TORSO, facts
+from drake_cpg.nao.joints import FEET, FSRS, IMU_ACCEL_FRAME, IMU_GYRO_FRAME, TORSO, facts
 from drake_cpg.nao.world import NaoHandles
 
 # A foot carrying less than this is unloaded: its centre of pressure is reported as 0.
@@ -63,7 +63,7 @@ class FootPressureSensor(LeafSystem):
         super().__init__()
         inspector = nao.scene_graph.model_inspector()
         self._slot = {}
-        for body in (nao.plant.GetBodyByName(b, nao.model) for b in ("l_ankle", "r_ankle")):
+        for body in (nao.plant.GetBodyByName(b, nao.model) for b in FEET):
             for gid in nao.plant.GetCollisionGeometriesForBody(body):
                 name = inspector.GetName(gid).split("::")[-1].removesuffix("_collision")
                 if name in FSRS:

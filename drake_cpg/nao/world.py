@@ -36,7 +36,6 @@ from drake_cpg.io import require_finite
 from drake_cpg.nao.joints import (
     COUPLED_JOINT,
     COUPLED_TO,
-    FEET,
     JOINTS,
     MOTORS,
     SOLES,
@@ -102,9 +101,6 @@ class NaoHandles:
         return np.array([self.plant.GetJointActuatorByName(n, self.model).effort_limit()
                          for n in MOTORS])
 
-    def velocity_limits(self) -> np.ndarray:
-        return np.array([self.plant.GetJointByName(n, self.model).velocity_upper_limits()[0]
-                         for n in MOTORS])
 
 
 def AddNao(builder, config: WorldConfig | None = None, *,
@@ -216,4 +212,4 @@ def set_default_stance(plant: MultibodyPlant, model, angles: dict[str, float],
 
 
 __all__ = ["AddNao", "NaoHandles", "WorldConfig", "STAND_POSE", "stand_positions",
-           "motor_stand_pose", "set_default_stance", "FEET", "GRAVITY"]
+           "motor_stand_pose", "set_default_stance", "GRAVITY"]
