@@ -7,17 +7,26 @@ import os
 import sys
 from contextlib import contextmanager
 
-from pydrake.geometry import Meshcat, MeshcatParams
+import numpy as np
+from pydrake.geometry import Meshcat, MeshcatParams, Rgba
 
 from drake_cpg.io import atomic_write
 
 
 def make_meshcat(live: bool) -> Meshcat:
-    """A Meshcat server on localhost; `live` prints its URL for a browser."""
+    """A Meshcat server on localhost with the camera at NAO's scale (a 0.57 m robot is a
+    speck from the default view); `live` prints its URL for a browser."""
     meshcat = Meshcat(MeshcatParams(host="localhost"))
+    meshcat.SetCameraPose(camera_in_world=[-0.9, -1.6, 1.1], target_in_world=[0.6, 0.5, 0.15])
     if live:
         print(f"Meshcat: {meshcat.web_url()}", flush=True)
     return meshcat
+
+
+def draw_path(meshcat: Meshcat, xy: np.ndarray) -> None:
+    """The commanded path as a line on the ground (HLDU's path, drawn in the scene)."""
+    points = np.vstack([np.asarray(xy, dtype=float).T, np.full(len(xy), 0.002)])
+    meshcat.SetLine("/drake_cpg/path", points, line_width=4.0, rgba=Rgba(0.1, 0.35, 0.9, 1.0))
 
 
 def hold_for_viewer(meshcat: Meshcat | None) -> None:

@@ -33,7 +33,7 @@ from drake_cpg.diagrams import (
     add_logs,
 )
 from drake_cpg.errors import InputError
-from drake_cpg.hldu.paths import PathSpec
+from drake_cpg.hldu.paths import PathSpec, sample
 from drake_cpg.io import require_finite
 from drake_cpg.llj.pid import LljConfig
 from drake_cpg.mlr.payoff import PayoffConfig
@@ -41,6 +41,7 @@ from drake_cpg.mlr.policy import Policy
 from drake_cpg.nao.joints import MOTORS
 from drake_cpg.nao.world import NaoHandles, WorldConfig, set_default_stance
 from drake_cpg.stand import RunLogs, check_run, simulate
+from drake_cpg.viz import draw_path
 from drake_cpg.walk_metrics import summarise_walk
 
 DEFAULT_NETWORK = "data/default_cpg.yaml"  # package data of drake_cpg, `drake-cpg teach` writes it
@@ -162,6 +163,8 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
         builder.Connect(pusher.get_output_port(), nao.plant.get_applied_spatial_force_input_port())
     if meshcat is not None:
         AddMeshcat(builder, nao, meshcat)
+        reach = scenario.simulation_duration * nominal_speed(net, policy) * 1.2 + 0.3
+        draw_path(meshcat, sample(scenario.path, np.linspace(0.0, reach, 400)))
     logs = add_logs(builder, nao, sensors, {"desired_state": cpg.desired_state_output,
                                             "rhythm_phase": cpg.rhythm_phase_output})
     # Start in the posture the CPG commands at t = 0 (its offsets, before the onset).
