@@ -136,3 +136,9 @@ def test_bench_quick_writes_markdown(tmp_path, capsys):
     assert figures["bare_plant_standing_realtime_factor_1ms"] > 0
     text = md.read_text()
     assert "# Benchmarks" in text and "bare plant" in text
+
+
+def test_unwritable_output_is_one_line_exit_2(capsys):
+    assert main(["stand", "--duration", "0.1", "--plot", "/proc/no_such_dir/x.png"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "no_such_dir" in err

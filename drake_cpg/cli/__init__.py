@@ -36,6 +36,10 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as e:
         print(f"drake-cpg {args.command}: error: {e}", file=sys.stderr)
         return 2
+    except OSError as e:  # an output folder that cannot be written, a full disk
+        print(f"drake-cpg {args.command}: error: {e.strerror or e}: {e.filename or ''}",
+              file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f"drake-cpg {args.command}: interrupted", file=sys.stderr)
         return 130
