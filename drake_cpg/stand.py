@@ -81,9 +81,11 @@ def torso_pose(plant_state: np.ndarray) -> np.ndarray:
     return np.column_stack([q[:, 4], q[:, 5], yaw])
 
 
-def fell(plant_state: np.ndarray) -> bool:
+def fall_time(t: np.ndarray, plant_state: np.ndarray) -> float | None:
+    """Time (s) of the first sample fallen (torso too low or too tilted), None if it stood."""
     height, tilt = torso_height_and_tilt(plant_state)
-    return bool((height < FALL_HEIGHT_M).any() or (tilt > FALL_TILT_DEG).any())
+    down = np.flatnonzero((height < FALL_HEIGHT_M) | (tilt > FALL_TILT_DEG))
+    return float(t[down[0]]) if down.size else None
 
 
 def simulate(built, scenario_duration: float, simulator: SimulatorConfig,
@@ -132,7 +134,7 @@ def summarise(logs: RunLogs, duration: float, wall: float) -> dict:
     fsr_total = logs["fsr_forces"].sum(axis=1)
     tracking = np.abs(logs["desired_state"][:, :n] - logs["estimated_state"][:, :n])
     return {
-        "fell": fell(logs["plant_state"]),
+        "fell": fall_time(logs.t, logs["plant_state"]) is not None,
         "duration_s": float(duration),
         "min_torso_height_m": float(height.min()),
         "max_torso_tilt_deg": float(tilt.max()),

@@ -73,7 +73,7 @@ class WalkScenario:
     llj: LljConfig = field(default_factory=LljConfig)
     path: PathSpec = field(default_factory=PathSpec)
     # The policy vector. Its turn is added to the default mapping from the path's curvature
-    # (drake_cpg.teach.default_turn) unless use_default_turn is false.
+    # (default_turn below) unless use_default_turn is false.
     policy: Policy = field(default_factory=Policy)
     use_default_turn: bool = True
     # Gyro and foot-pressure pathways into the CPG layer.
@@ -168,13 +168,12 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
     logs = add_logs(builder, nao, sensors, {"desired_state": cpg.desired_state_output,
                                             "rhythm_phase": cpg.rhythm_phase_output})
     # Start in the posture the CPG commands at t = 0 (its offsets, before the onset).
-    start = CpgLayer(net, scenario.feedback_pathways, scenario.onset_s)
-    ctx = start.CreateDefaultContext()
-    start.policy_input.FixValue(ctx, policy.vector())
-    start.gyro_input.FixValue(ctx, np.zeros(3))
-    start.foot_forces_input.FixValue(ctx, np.zeros(2))
-    start.yaw_rate_command_input.FixValue(ctx, [0.0])
-    q0 = start.desired_state_output.Eval(ctx)[:len(MOTORS)]
+    ctx = cpg.CreateDefaultContext()
+    cpg.policy_input.FixValue(ctx, policy.vector())
+    cpg.gyro_input.FixValue(ctx, np.zeros(3))
+    cpg.foot_forces_input.FixValue(ctx, np.zeros(2))
+    cpg.yaw_rate_command_input.FixValue(ctx, [0.0])
+    q0 = cpg.desired_state_output.Eval(ctx)[:len(MOTORS)]
     set_default_stance(nao.plant, nao.model, dict(zip(MOTORS, q0, strict=True)))
     return WalkingDiagram(builder.Build(), nao, cpg, policy, logs)
 

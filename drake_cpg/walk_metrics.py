@@ -6,23 +6,14 @@ import numpy as np
 
 from drake_cpg.hldu.paths import PathSpec, fit_circle, lateral_error, progress, sample
 from drake_cpg.mlr.payoff import PayoffConfig, payoff
+from drake_cpg.nao.joints import facts
 from drake_cpg.nao.world import GRAVITY
 from drake_cpg.stand import (
-    FALL_HEIGHT_M,
-    FALL_TILT_DEG,
     RunLogs,
+    fall_time,
     max_velocity_ratio,
-    torso_height_and_tilt,
     torso_pose,
 )
-
-NAO_MASS_KG = 5.30535
-
-
-def fall_time(t: np.ndarray, plant_state: np.ndarray) -> float | None:
-    height, tilt = torso_height_and_tilt(plant_state)
-    down = np.flatnonzero((height < FALL_HEIGHT_M) | (tilt > FALL_TILT_DEG))
-    return float(t[down[0]]) if down.size else None
 
 
 def summarise_walk(logs: RunLogs, path: PathSpec, duration: float, wall: float,
@@ -53,7 +44,8 @@ def summarise_walk(logs: RunLogs, path: PathSpec, duration: float, wall: float,
         "lateral_rmse_m": float(np.sqrt(np.mean(lateral**2))) if len(lateral) else math.nan,
         "lateral_drift_m": float(lateral[-1]) if len(lateral) else math.nan,
         "fitted_radius_m": radius if path.kind == "arc" else None,
-        "payoff": payoff(t, xy, logs["gyro"], foot_total, path, NAO_MASS_KG * GRAVITY,
+        "payoff": payoff(t, xy, logs["gyro"], foot_total, path,
+                         facts()["total_mass_kg"] * GRAVITY,
                          fell_at, payoff_config),
         "max_velocity_ratio": max_velocity_ratio(logs),
         "realtime_factor": float(duration / wall) if wall > 0 else math.inf,

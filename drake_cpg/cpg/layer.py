@@ -162,15 +162,15 @@ def CpgLayer_(T):
             self._W = a.membership * a.amplitude / sqrt_mu
             # Turn patterns per motor: (25, K) weights and (25,) offsets, left and mirrored.
             has_l, has_r = st.turn_left >= 0, st.turn_right >= 0
-            self._turn_l = np.where(has_l[:, None], self._W[st.turn_left], 0.0)
+            turn_l = np.where(has_l[:, None], self._W[st.turn_left], 0.0)
             self._turn_l_off = np.where(has_l, a.offset[st.turn_left], 0.0)
-            self._turn_r = np.where(has_r[:, None], self._W[st.turn_right] * st.neuron_sign,
-                                    0.0) * st.turn_sign[:, None]
+            turn_r = np.where(has_r[:, None], self._W[st.turn_right] * st.neuron_sign,
+                              0.0) * st.turn_sign[:, None]
             self._turn_r_off = np.where(has_r, a.offset[st.turn_right], 0.0) * st.turn_sign
             self._load_w = self._W[st.load]
             # One product gives every wave and its rate: rows [motor waves; left turn; right
             # turn] against the columns [x, ẋ].
-            self._readout = np.vstack([self._W[st.motor_network], self._turn_l, self._turn_r])
+            self._readout = np.vstack([self._W[st.motor_network], turn_l, turn_r])
             # On the cycle x_i = √μ cos(R_i θ − φ_i): ∂x_i/∂θ = −R_i y_i.
             self._load_slope_w = -self._load_w * a.ratio
             self.policy_input = self.DeclareVectorInputPort("policy", len(POLICY_NAMES))

@@ -30,12 +30,10 @@ from drake_cpg.io import require_finite
 from drake_cpg.llj.pid import LljConfig
 from drake_cpg.nao.world import WorldConfig
 from drake_cpg.stand import (
-    FALL_HEIGHT_M,
-    FALL_TILT_DEG,
     RunLogs,
+    fall_time,
     max_velocity_ratio,
     simulate,
-    torso_height_and_tilt,
     torso_pose,
 )
 
@@ -94,10 +92,9 @@ def walk_summary(gait: TeacherGait, logs: RunLogs) -> dict:
     p = gait.params
     t = logs.t
     pose = torso_pose(logs["plant_state"])
-    height, tilt = torso_height_and_tilt(logs["plant_state"])
-    down = (height < FALL_HEIGHT_M) | (tilt > FALL_TILT_DEG)
-    fell = bool(down.any())
-    end = t[np.argmax(down)] if fell else t[-1]
+    fell_at = fall_time(t, logs["plant_state"])
+    fell = fell_at is not None
+    end = fell_at if fell else t[-1]
     walk_end = min(end, gait.step_times[-1] + p.step_period)
     strides = np.arange(gait.step_times[0], walk_end + 1e-9, 2 * p.step_period)
     xy = np.column_stack([np.interp(strides, t, pose[:, i]) for i in range(2)])
