@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out
 
-.PHONY: venv demo test test-all bench diagram reference lint clean
+.PHONY: venv demo test test-all bench report diagram reference lint clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -26,6 +26,11 @@ test-all: venv
 
 bench: venv
 	$(VENV)/bin/drake-cpg bench --out docs/benchmarks.md
+
+# The seed paper's experiments as figures and tables in docs/report/index.md (under an hour on
+# two cores; a stopped run continues where it stopped).
+report: venv
+	$(VENV)/bin/drake-cpg report --out docs/report
 
 # The walking diagram's picture in docs/architecture.md, drawn from the diagram itself by
 # Graphviz (installed from Debian's packages when missing).

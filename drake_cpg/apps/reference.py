@@ -5,9 +5,9 @@ it in the source.
 A field's documentation is its trailing comment, or the comment lines right above it; its
 bounds are those its class's `validate` passes to `require_finite` for it (`self.<field>`).
 Drake's own configuration types (SimulatorConfig, MultibodyPlantConfig) appear as fields with
-their defaults; their keys are Drake's (its documentation). `undocumented()` names every field of ours that has
-no comment: the test that compares the generated text with docs/configuration.md also requires
-it to be empty.
+their defaults; their keys are Drake's (its documentation). `undocumented()` names every field
+of ours that has no comment: the test that compares the generated text with
+docs/configuration.md also requires it to be empty.
 """
 
 import ast

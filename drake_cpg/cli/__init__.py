@@ -15,7 +15,7 @@ from drake_cpg.errors import InputError
 
 # Modules of drake_cpg.cli that each add one subcommand, in --help order.
 SUBCOMMANDS = ("demo", "stand", "walk", "train", "teach", "learn", "analyze_cpg", "bench",
-               "reference")
+               "report", "reference")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -13,6 +13,7 @@ The linearisation at a point of the cycle uses `FirstOrderTaylorApproximation` (
 (omega_0 - omega_00) + f0 about the cycle point.
 """
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -67,6 +68,23 @@ def lattice(net: network.LcpgnnSet) -> network.LcpgnnSet:
             neurons.append(network.Neuron(float(k), u.amplitude, u.phase))
         out.networks.append(network.OutputNetwork(n.name, n.offset, neurons))
     return network.validate(out)
+
+
+def part(net: network.LcpgnnSet, names) -> network.LcpgnnSet:
+    """The set restricted to its rhythm network (network 0, to which a learned set couples every
+    other) and the networks `names`, couplings kept: a cycle small enough to analyse (the
+    monodromy matrix of the whole 39-network walking set takes AutoDiff in ~500 states)."""
+    missing = [n for n in names if n not in net.names]
+    if missing:
+        raise InputError(f"the set has no network(s) {', '.join(missing)}")
+    keep = [0] + [i for i, n in enumerate(net.names) if n in names and i != 0]
+    if any(c.source not in keep for c in net.couplings if c.target in keep):
+        raise InputError("a kept network is coupled to one left out")
+    return network.validate(dataclasses.replace(
+        net, networks=[net.networks[i] for i in keep],
+        couplings=[dataclasses.replace(c, source=keep.index(c.source),
+                                       target=keep.index(c.target))
+                   for c in net.couplings if c.target in keep]))
 
 
 def analyze(net: network.LcpgnnSet, phase: float = 0.0) -> CycleAnalysis:

@@ -1,0 +1,255 @@
+"""`drake-cpg report`: the experiments of Shahbazi, Jamshidi, Monadjemi & Eslami, "Biologically
+inspired layered learning in humanoid robots", Knowledge-Based Systems 57, 2014,
+doi:10.1016/j.knosys.2013.12.003, run again on this project's NAO, as figures and tables in
+OUT/index.md.
+
+Each experiment writes into OUT/<name>/ and, when it has finished, OUT/<name>/result.json
+(its markdown, wall time and whether it was quick): a killed run starts again at the first
+experiment without one (training resumes from its checkpoint); a finished experiment of the
+other kind (quick or full) is run again from scratch. The index is assembled from the results
+at the end, with the date, the machine, Drake's version and the commit.
+"""
+
+import datetime as _dt
+import json
+import math
+import shutil
+import subprocess
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from drake_cpg.apps.teach import teach
+from drake_cpg.apps.train import TrainConfig, train
+from drake_cpg.apps.walk import WalkScenario, run_walk
+from drake_cpg.apps.walk_metrics import plot_walk
+from drake_cpg.bench import machine_line
+from drake_cpg.bench.cpg import sections as cpg_sections
+from drake_cpg.bench.robust import robust_section
+from drake_cpg.cpg.analysis import analyze, part
+from drake_cpg.cpg.oneuron import adaptive_frequency_rhs
+from drake_cpg.cpg.persistence import load_network
+from drake_cpg.cpg.plotting import learning_figure
+from drake_cpg.hldu.paths import PathSpec
+from drake_cpg.io import atomic_write
+from drake_cpg.sim.runtime import progress_bar
+from drake_cpg.sim.viz import make_meshcat, new_figure, recording, save_figure
+
+LEGS = ("LHipPitch", "LKneePitch", "LAnklePitch", "LHipRoll", "LAnkleRoll")
+
+
+def frequency_learning(out: Path, quick: bool) -> str:
+    """An adaptive-frequency o-neuron (Righetti, Buchli & Ijspeert, Physica D 216, 2006) driven
+    by a 1.3 Hz sine from several initial frequencies: ω(t) settles on the input's."""
+    from scipy.integrate import solve_ivp
+
+    # ε 4: at ε 1 a start at 3 Hz is still above 2.8 Hz after 60 s; the ODE costs a second,
+    # so the quick variant runs it whole.
+    target, duration, eps = 1.3, 60.0, 4.0
+    fig, (ax,) = new_figure(1, size=(8.0, 3.6))
+    rows = []
+    for f0 in (0.5, 1.0, 2.0, 3.0):
+        def rhs(t, s):
+            return adaptive_frequency_rhs(s[0], s[1], s[2], math.sin(2 * math.pi * target * t),
+                                          10.0, 1.0, eps)
+        sol = solve_ivp(rhs, (0.0, duration), [1.0, 0.0, 2 * math.pi * f0], max_step=0.01,
+                        rtol=1e-8, atol=1e-8)
+        f = sol.y[2] / (2 * math.pi)
+        ax.plot(sol.t, f, label=f"start {f0:g} Hz")
+        # ω ripples at twice the input's frequency (by about ε/ω); its mean over a period
+        # is what settles.
+        t = np.arange(0.0, duration, 0.01)
+        window = round(1.0 / (target * 0.01))
+        mean = np.convolve(np.interp(t, sol.t, f), np.ones(window) / window, "valid")
+        t, f = t[window - 1:], mean
+        outside = np.flatnonzero(np.abs(f - target) > 0.01 * target)
+        settled = ("never" if len(outside) and outside[-1] == len(f) - 1 else
+                   f"{t[outside[-1] + 1] if len(outside) else t[0]:.1f}")
+        late = t > duration - 5.0
+        rows.append(f"| {f0:g} | {settled} | {np.mean(f[late]):.4f} |")
+    ax.axhline(target, color="k", ls="--", lw=1)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("learned frequency (Hz)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    save_figure(fig, out / "frequency.png")
+    return (f"An o-neuron's frequency ω(t) learning a {target:g} Hz sine (γ 10, μ 1, ε {eps:g}), "
+            "from four starts.\n\n![frequency learning](frequency.png)\n\n| start (Hz) | "
+            "period mean within 1 % from (s) | mean of the last 5 s (Hz) |\n|---|---|---|\n"
+            + "\n".join(rows))
+
+
+def teaching(out: Path, quick: bool) -> str:
+    """The walking CPG taught from the teacher gait: teaching vs learned leg trajectories; and
+    two-stage learning against PCPG on the benchmark signals."""
+    result = teach()
+    learning_figure(result.signal, result.learned, out / "teaching.png", list(LEGS))
+    legs = ", ".join(f"{j} {result.errors[j]:.2%}" for j in LEGS)
+    comparison = cpg_sections(quick)[1]
+    return ("The packaged CPG re-taught (`drake-cpg teach`) from the teacher gait: teaching "
+            "trajectories of the left leg against the learned set running free (best shift), "
+            f"and the basic frequency as stage 1 learnt it (relative RMS: {legs})."
+            "\n\n![teaching](teaching.png)\n\n"
+            + comparison.markdown().replace("## ", "### "))
+
+
+def floquet(out: Path, quick: bool) -> str:
+    """Floquet multipliers of the learned walking CPG (its rhythm with the left leg's
+    networks)."""
+    joints = LEGS[:1] if quick else LEGS[:3]
+    cycle = analyze(part(load_network(), joints))
+    mult = cycle.multipliers
+    fig, (ax,) = new_figure(1, size=(4.5, 4.5))
+    a = np.linspace(0, 2 * math.pi, 200)
+    ax.plot(np.cos(a), np.sin(a), "k", lw=0.8)
+    ax.plot(mult.real, mult.imag, "o")
+    ax.set_aspect("equal")
+    ax.set_xlabel("Re μ")
+    ax.set_ylabel("Im μ")
+    ax.grid(alpha=0.3)
+    save_figure(fig, out / "floquet.png")
+    return (f"The monodromy matrix of the walking CPG's cycle (rhythm network and "
+            f"{', '.join(joints)}; {len(mult)} states, period {cycle.period:.3f} s): the "
+            f"trivial multiplier |μ| = {abs(mult[cycle.trivial_index]):.6f}, the largest other "
+            f"{np.abs(cycle.nontrivial).max():.4f}: the cycle is "
+            f"{'stable' if cycle.stable else 'not stable'}.\n\n![Floquet](floquet.png)")
+
+
+def policy_learning(out: Path, quick: bool) -> str:
+    """The MLR's policy learnt by policy gradient and by CMA-ES from the hand-designed MLR,
+    the same rollouts for both."""
+    base = TrainConfig(curvatures=[0.0] if quick else [0.0, 0.5, -0.5, 1.0, -1.0],
+                       iterations=2 if quick else 5,
+                       rollouts_per_iteration=2 if quick else 8)
+    base.episode.simulation_duration = 1.0 if quick else 10.0
+    rows = []
+    for learner in ("pg", "cmaes"):
+        run = out / learner
+        resume = (run / "checkpoint.yaml").exists()
+        s = train(replace(base, learner=learner), run, resume=resume, workers=2)
+        rows.append(f"| {learner} | {s['rollouts']} | {s['payoff_initial']:.3f} | "
+                    f"{s['payoff_final']:.3f} | {s['wall_s']:.0f} |")
+    return ("Training from the hand-designed MLR on the curvatures "
+            f"{', '.join(f'{k:g}' for k in base.curvatures)} 1/m "
+            f"({base.episode.simulation_duration:g} s rollouts; docs/mlr.md). Payoff: the "
+            "mean total over the curvatures of one evaluation walk each.\n\n"
+            "| learner | rollouts | payoff before | payoff after | wall (s) |\n"
+            "|---|---|---|---|---|\n" + "\n".join(rows) +
+            "\n\nPolicy gradient:\n\n![pg](pg/learning_curve.png)\n\nCMA-ES:\n\n"
+            "![cmaes](cmaes/learning_curve.png)")
+
+
+WALKS = {"arc_0.5m": PathSpec(kind="arc", radius=0.5), "arc_1m": PathSpec(kind="arc", radius=1.0),
+         "arc_2m": PathSpec(kind="arc", radius=2.0), "s_curve": PathSpec(kind="s-curve"),
+         "spline": PathSpec(kind="spline", waypoints=[[0, 0], [1, 0.3], [2, -0.2], [3, 0.2],
+                                                      [4, 0.0]])}
+
+
+def walks(out: Path, quick: bool) -> str:
+    """Curvilinear walks with vision feedback: paths, a table, replays, camera frames."""
+    rows, pictures = [], []
+    for name, path in WALKS.items():
+        scenario = WalkScenario(path=path, simulation_duration=1.5 if quick else 20.0)
+        scenario.hldu.mode = "vision"
+        if name == "spline":
+            scenario.camera_record = str(out / "camera")
+        meshcat = make_meshcat(live=False)
+        with recording(meshcat, out / f"{name}.html"):
+            result = run_walk(scenario, meshcat)
+        s = result.summary
+        plot_walk(result.logs, path, out / f"{name}.png", title=f"NAO by vision: {name}")
+        radius = (f"{s['fitted_radius_m']:.3f}" if s.get("fitted_radius_m") is not None
+                  else "–")
+        rows.append(f"| {name} | {'yes' if s['fell'] else 'no'} | "
+                    f"{s['forward_speed_mps']:.3f} | {s['lateral_rmse_m']:.3f} | {radius} | "
+                    f"{s['payoff']['smoothness']:.2f} | {s['payoff']['total']:.2f} | "
+                    f"{s['vision']['lateral_estimate_rmse_m']:.3f} | "
+                    f"[replay]({name}.html) |")
+        pictures.append(f"![{name}]({name}.png)")
+    frames = sorted((out / "camera").glob("*.png"))
+    shown = [frames[i] for i in np.linspace(0, len(frames) - 1, min(4, len(frames))).astype(int)]
+    camera = " ".join(f"![frame](camera/{f.name})" for f in shown)
+    return ("Walks by NAO's own camera (HLDU vision mode), the default MLR; top-down torso paths "
+            "against the commanded ones, desired and measured leg angles.\n\n"
+            "| path | fell | speed (m/s) | lateral RMSE (m) | fitted R (m) | smoothness | "
+            "payoff | vision lateral error (m) | |\n|---|---|---|---|---|---|---|---|---|\n"
+            + "\n".join(rows) + "\n\n" + "\n\n".join(pictures)
+            + f"\n\nWhat the camera saw on the spline (the detected strip marked):\n\n{camera}")
+
+
+def robustness(out: Path, quick: bool) -> str:
+    """The perturbation ladders with the pathways on and off."""
+    return robust_section(quick).markdown().replace("## ", "### ")
+
+
+EXPERIMENTS = {"frequency_learning": frequency_learning, "teaching": teaching,
+               "floquet": floquet, "policy_learning": policy_learning, "walks": walks,
+               "robustness": robustness}
+TITLES = {"frequency_learning": "O-neuron frequency learning",
+          "teaching": "Teaching the walking CPG; two-stage vs PCPG",
+          "floquet": "Floquet multipliers of the walking CPG",
+          "policy_learning": "Policy learning: PG and CMA-ES",
+          "walks": "Curvilinear walks by vision", "robustness": "Robustness"}
+
+
+def _commit() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
+                              text=True, check=True, cwd=Path(__file__).parent).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def make_report(out: str | Path, quick: bool = False, only: list[str] | None = None,
+                progress: bool | None = None) -> Path:
+    """Runs the experiments not finished yet in `out` and writes out/index.md."""
+    from drake_cpg.errors import InputError
+
+    out = Path(out)
+    unknown = sorted(set(only or ()) - set(EXPERIMENTS))
+    if unknown:
+        raise InputError(f"unknown experiment(s) {', '.join(unknown)}; known: "
+                         f"{', '.join(EXPERIMENTS)}")
+    chosen = [n for n in EXPERIMENTS if not only or n in only]
+    with progress_bar(progress, total=len(chosen), desc="report", unit="experiment") as bar:
+        for name in chosen:
+            done = out / name / "result.json"
+            bar.set_description(f"report: {name}")
+            # A quick result (or checkpoint) never stands in for a full one, nor the reverse.
+            if done.exists() and json.loads(done.read_text())["quick"] != quick:
+                shutil.rmtree(out / name)
+            if not done.exists():
+                (out / name).mkdir(parents=True, exist_ok=True)
+                start = time.perf_counter()
+                text = EXPERIMENTS[name](out / name, quick)
+                atomic_write(done, json.dumps({"markdown": text, "quick": quick,
+                                               "wall_s": time.perf_counter() - start}))
+            bar.update(1)
+    parts = ["# The seed paper's experiments, again", "",
+             "Shahbazi, Jamshidi, Monadjemi & Eslami, *Biologically inspired layered learning "
+             "in humanoid robots*, Knowledge-Based Systems 57, 2014, "
+             "doi:10.1016/j.knosys.2013.12.003, on this project's simulated NAO.", "",
+             f"Written {_dt.datetime.now().strftime('%Y-%m-%d %H:%M')} by `drake-cpg report"
+             f"{' --quick' if quick else ''}` at commit {_commit()} on {machine_line()}. Every "
+             "number below comes from this directory's runs.", ""]
+    for name in EXPERIMENTS:
+        done = out / name / "result.json"
+        if not done.exists():
+            continue
+        result = json.loads(done.read_text())
+        text = result["markdown"]
+        # Links inside an experiment's text are relative to its own folder.
+        text = _prefix_links(text, name)
+        parts += [f"## {TITLES[name]}", "", text, "",
+                  f"_{result['wall_s']:.0f} s{' (quick)' if result['quick'] else ''}._", ""]
+    index = out / "index.md"
+    atomic_write(index, "\n".join(parts))
+    return index
+
+
+def _prefix_links(text: str, folder: str) -> str:
+    import re
+
+    return re.sub(r"\]\((?!http)([^)]+)\)", lambda m: f"]({folder}/{m.group(1)})", text)

@@ -1,0 +1,20 @@
+"""`drake-cpg report`: the seed paper's experiments as figures and tables (bench/report.py)."""
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("report", help="run the paper's experiments, write OUT/index.md",
+                       description="Run the seed paper's experiments on embedded defaults and "
+                       "write OUT/index.md with PNG figures, tables and Meshcat replays. A run "
+                       "that was stopped continues from the first unfinished experiment. Exit "
+                       "2 on bad input.")
+    p.add_argument("--out", default="docs/report", help="output folder (default docs/report)")
+    p.add_argument("--quick", action="store_true", help="tiny settings (minutes, for tests)")
+    p.add_argument("--only", nargs="+", metavar="NAME", help="only these experiments")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from drake_cpg.bench.report import make_report
+
+    print(f"wrote {make_report(args.out, quick=args.quick, only=args.only)}")
+    return 0

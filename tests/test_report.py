@@ -1,0 +1,56 @@
+"""`drake-cpg report --quick`: every experiment runs, every file the index shows exists, and a
+stopped run picks up where it stopped."""
+
+import json
+import re
+
+import pytest
+
+from drake_cpg.bench.report import EXPERIMENTS, make_report
+from drake_cpg.errors import InputError
+
+
+@pytest.fixture(scope="module")
+def quick_report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report")
+    return out, make_report(out, quick=True, progress=False)
+
+
+def test_quick_report_links_only_files_it_wrote(quick_report):
+    out, index = quick_report
+    text = index.read_text()
+    assert text.count("\n## ") == len(EXPERIMENTS)
+    links = re.findall(r"\]\(([^)]+)\)", text)
+    assert any(link.endswith(".html") for link in links)
+    assert sum(link.endswith(".png") for link in links) >= 10
+    missing = [link for link in links if not (out / link).is_file()]
+    assert not missing
+    assert "drake " in text and "at commit " in text
+
+
+def test_o_neuron_learns_the_input_frequency_from_every_start(quick_report):
+    out, _ = quick_report
+    table = json.loads((out / "frequency_learning" / "result.json").read_text())["markdown"]
+    rows = re.findall(r"^\| ([\d.]+) \| ([\d.]+|never) \| ([\d.]+) \|$", table, re.M)
+    assert len(rows) == 4
+    assert all(settled != "never" for _, settled, _ in rows)
+    assert all(abs(float(final) - 1.3) < 0.013 for *_, final in rows)
+
+
+def test_a_stopped_report_runs_only_what_is_missing(quick_report):
+    out, _ = quick_report
+    kept = {n: (out / n / "result.json").stat().st_mtime_ns for n in EXPERIMENTS}
+    (out / "frequency_learning" / "result.json").unlink()
+    make_report(out, quick=True, progress=False)
+    assert (out / "frequency_learning" / "result.json").exists()
+    for name in set(EXPERIMENTS) - {"frequency_learning"}:
+        assert (out / name / "result.json").stat().st_mtime_ns == kept[name], name
+    make_report(out, quick=False, only=["frequency_learning"], progress=False)
+    full = json.loads((out / "frequency_learning" / "result.json").read_text())
+    assert full["quick"] is False  # a quick result never stands in for a full one
+
+
+def test_unknown_experiment_is_refused_before_anything_runs(tmp_path):
+    with pytest.raises(InputError, match="unknown experiment.*floquett"):
+        make_report(tmp_path, only=["floquett"])
+    assert not any(tmp_path.iterdir())
