@@ -47,3 +47,13 @@ def test_the_robustness_ladders_climb_in_worker_processes():
     # ladder); a failure of the machinery would read "none".
     assert all(cell.startswith("**2") or cell.startswith("**-2") for row in section.rows
                for cell in row[1:])
+
+
+def test_vision_section_reads_the_camera_counters():
+    # The section reads the walk summary's vision counters by name: a renamed counter would
+    # break `make bench` only. Rendering is what vision adds, so it must cost wall time.
+    from drake_cpg.bench.walk import vision_section
+
+    f = vision_section(1.0).figures
+    assert f["vision_render_ms_per_frame"] > 0 and f["vision_processing_ms_per_frame"] > 0
+    assert f["walk_vision_realtime_factor"] < f["walk_ground_truth_realtime_factor"]

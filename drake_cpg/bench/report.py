@@ -15,6 +15,7 @@ import json
 import math
 import shutil
 import subprocess
+import tempfile
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -150,33 +151,43 @@ WALKS = {"arc_0.5m": PathSpec(kind="arc", radius=0.5), "arc_1m": PathSpec(kind="
 def walks(out: Path, quick: bool) -> str:
     """Curvilinear walks with vision feedback: paths, a table, replays, camera frames."""
     rows, pictures = [], []
-    for name, path in WALKS.items():
-        scenario = WalkScenario(path=path, simulation_duration=1.5 if quick else 20.0)
-        scenario.hldu.mode = "vision"
-        if name == "spline":
-            scenario.camera_record = str(out / "camera")
-        meshcat = make_meshcat(live=False)
-        with recording(meshcat, out / f"{name}.html"):
-            result = run_walk(scenario, meshcat)
-        s = result.summary
-        plot_walk(result.logs, path, out / f"{name}.png", title=f"NAO by vision: {name}")
-        radius = (f"{s['fitted_radius_m']:.3f}" if s.get("fitted_radius_m") is not None
-                  else "–")
-        rows.append(f"| {name} | {'yes' if s['fell'] else 'no'} | "
-                    f"{s['forward_speed_mps']:.3f} | {s['lateral_rmse_m']:.3f} | {radius} | "
-                    f"{s['payoff']['smoothness']:.2f} | {s['payoff']['total']:.2f} | "
-                    f"{s['vision']['lateral_estimate_rmse_m']:.3f} | "
-                    f"[replay]({name}.html) |")
-        pictures.append(f"![{name}]({name}.png)")
-    frames = sorted((out / "camera").glob("*.png"))
-    shown = [frames[i] for i in np.linspace(0, len(frames) - 1, min(4, len(frames))).astype(int)]
-    camera = " ".join(f"![frame](camera/{f.name})" for f in shown)
+    # Every frame the camera took on the spline is recorded; four of them are kept.
+    with tempfile.TemporaryDirectory() as recorded:
+        for name, path in WALKS.items():
+            scenario = WalkScenario(path=path, simulation_duration=1.5 if quick else 20.0)
+            scenario.hldu.mode = "vision"
+            if name == "spline":
+                scenario.camera_record = recorded
+            meshcat = make_meshcat(live=False)
+            with recording(meshcat, out / f"{name}.html"):
+                result = run_walk(scenario, meshcat)
+            s, v = result.summary, result.summary["vision"]
+            plot_walk(result.logs, path, out / f"{name}.png", title=f"NAO by vision: {name}")
+            radius = (f"{s['fitted_radius_m']:.3f}" if s.get("fitted_radius_m") is not None
+                      else "–")
+            rows.append(f"| {name} | {'yes' if s['fell'] else 'no'} | "
+                        f"{s['forward_speed_mps']:.3f} | {s['lateral_rmse_m']:.3f} | {radius} | "
+                        f"{s['payoff']['smoothness']:.2f} | {s['payoff']['total']:.2f} | "
+                        f"{v['lateral_estimate_rmse_m']:.3f} | "
+                        f"{v['heading_estimate_rmse_deg']:.1f} | "
+                        f"{v['lost_frames']}/{v['frames']} | [replay]({name}.html) |")
+            pictures.append(f"![{name}]({name}.png)")
+        frames = sorted(Path(recorded).glob("*.png"))
+        (out / "camera").mkdir(exist_ok=True)
+        shown = [shutil.copy(frames[i], out / "camera") for i in
+                 np.linspace(0, len(frames) - 1, min(4, len(frames))).astype(int)]
+    camera = " ".join(f"![frame](camera/{Path(f).name})" for f in shown)
     return ("Walks by NAO's own camera (HLDU vision mode), the default MLR; top-down torso paths "
-            "against the commanded ones, desired and measured leg angles.\n\n"
+            "against the commanded ones, desired and measured leg angles. Vision errors: the "
+            "camera's estimates against the plant's ground truth (RMS over the frames that saw "
+            "the path).\n\n"
             "| path | fell | speed (m/s) | lateral RMSE (m) | fitted R (m) | smoothness | "
-            "payoff | vision lateral error (m) | |\n|---|---|---|---|---|---|---|---|---|\n"
+            "payoff | vision: lateral error (m) | heading error (°) | frames lost | |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|\n"
             + "\n".join(rows) + "\n\n" + "\n\n".join(pictures)
-            + f"\n\nWhat the camera saw on the spline (the detected strip marked):\n\n{camera}")
+            + f"\n\nWhat the camera saw on the spline (the detected strip marked):\n\n{camera}"
+            "\n\nThe replays are self-contained Meshcat HTML files of about 7 MB each: the run "
+            "writes them here, the repository does not keep them.")
 
 
 def robustness(out: Path, quick: bool) -> str:

@@ -17,6 +17,7 @@ from drake_cpg.cpg.layer import CpgLayer
 from drake_cpg.cpg.persistence import load_network
 from drake_cpg.cpg.signals import make_signal, relative_rms_error
 from drake_cpg.gait.teacher import make_teacher_gait
+from drake_cpg.hldu.paths import PathSpec
 from drake_cpg.llj.builders import MakeTrackingDiagram
 from drake_cpg.mlr.policy import Policy
 from drake_cpg.nao.joints import MOTORS
@@ -238,7 +239,38 @@ def teacher_section(duration: float) -> Section:
     )
 
 
+def vision_section(duration: float) -> Section:
+    """The walk on an arc of 1 m by ground truth and by NAO's camera, one run each, in turn:
+    what the camera costs (render and image processing per frame) and how well it sees."""
+    path = PathSpec(kind="arc", radius=1.0)
+    truth = run_walk(WalkScenario(path=path, simulation_duration=duration)).summary
+    scenario = WalkScenario(path=path, simulation_duration=duration)
+    scenario.hldu.mode = "vision"
+    seen = run_walk(scenario).summary
+    v, camera = seen["vision"], scenario.hldu.camera
+    rows = [["ground truth", f"{truth['realtime_factor']:.2f}×", "–", "–", "–", "–",
+             f"{truth['lateral_rmse_m']:.3f}"],
+            ["vision", f"{seen['realtime_factor']:.2f}×", f"{v['render_ms_per_frame']:.1f}",
+             f"{v['processing_ms_per_frame']:.1f}", f"{v['lateral_estimate_rmse_m']:.3f}",
+             f"{v['heading_estimate_rmse_deg']:.1f}", f"{seen['lateral_rmse_m']:.3f}"]]
+    return Section(
+        title="Walking by vision: cost and accuracy",
+        columns=["HLDU", "realtime factor", "render (ms/frame)", "processing (ms/frame)",
+                 "lateral estimate RMSE (m)", "heading estimate RMSE (°)",
+                 "walk's lateral RMSE (m)"],
+        rows=rows,
+        figures={"walk_ground_truth_realtime_factor": truth["realtime_factor"],
+                 "walk_vision_realtime_factor": seen["realtime_factor"],
+                 "vision_render_ms_per_frame": v["render_ms_per_frame"],
+                 "vision_processing_ms_per_frame": v["processing_ms_per_frame"]},
+        notes=(f"{duration:g} s on an arc of 1 m, the default policy, one run each in turn. "
+               f"The camera ({camera.width}×{camera.height}) renders at {camera.rate_hz:g} "
+               f"frames per simulated second ({v['frames']} frames); estimates against the "
+               "plant's ground truth at the instants the images were taken (docs/hldu.md)."),
+    )
+
+
 def sections(quick: bool) -> list[Section]:
     duration = 3.0 if quick else 12.0
     return [cost_section(duration, 1 if quick else 3), layer_cost_section(quick),
-            teacher_section(duration)]
+            teacher_section(duration), vision_section(duration)]
