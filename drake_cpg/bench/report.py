@@ -13,6 +13,7 @@ at the end, with the date, the machine, Drake's version and the commit.
 import datetime as _dt
 import json
 import math
+import re
 import shutil
 import subprocess
 import tempfile
@@ -21,6 +22,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from scipy.integrate import solve_ivp
 
 from drake_cpg.apps.teach import teach
 from drake_cpg.apps.train import TrainConfig, train
@@ -33,6 +35,7 @@ from drake_cpg.cpg.analysis import analyze, part
 from drake_cpg.cpg.oneuron import adaptive_frequency_rhs
 from drake_cpg.cpg.persistence import load_network
 from drake_cpg.cpg.plotting import learning_figure
+from drake_cpg.errors import InputError
 from drake_cpg.hldu.paths import PathSpec
 from drake_cpg.io import atomic_write
 from drake_cpg.sim.runtime import progress_bar
@@ -44,8 +47,6 @@ LEGS = ("LHipPitch", "LKneePitch", "LAnklePitch", "LHipRoll", "LAnkleRoll")
 def frequency_learning(out: Path, quick: bool) -> str:
     """An adaptive-frequency o-neuron (Righetti, Buchli & Ijspeert, Physica D 216, 2006) driven
     by a 1.3 Hz sine from several initial frequencies: ω(t) settles on the input's."""
-    from scipy.integrate import solve_ivp
-
     # ε 4: at ε 1 a start at 3 Hz is still above 2.8 Hz after 60 s; the ODE costs a second,
     # so the quick variant runs it whole.
     target, duration, eps = 1.3, 60.0, 4.0
@@ -216,8 +217,6 @@ def _commit() -> str:
 def make_report(out: str | Path, quick: bool = False, only: list[str] | None = None,
                 progress: bool | None = None) -> Path:
     """Runs the experiments not finished yet in `out` and writes out/index.md."""
-    from drake_cpg.errors import InputError
-
     out = Path(out)
     unknown = sorted(set(only or ()) - set(EXPERIMENTS))
     if unknown:
@@ -261,6 +260,4 @@ def make_report(out: str | Path, quick: bool = False, only: list[str] | None = N
 
 
 def _prefix_links(text: str, folder: str) -> str:
-    import re
-
     return re.sub(r"\]\((?!http)([^)]+)\)", lambda m: f"]({folder}/{m.group(1)})", text)
