@@ -232,26 +232,20 @@ def test_bad_vision_input(tmp_path, capsys, args, message):
 def test_vision_walk_records_what_the_camera_saw(tmp_path, capsys):
     frames = tmp_path / "frames"
     assert main(["walk", "--feedback", "vision", "--path", "arc", "--radius", "1.0",
-                 "--duration", "1.0", "--camera-record", str(frames), "--json"]) == 0
+                 "--duration", "2.5", "--camera-record", str(frames), "--json"]) == 0
     vision = json.loads(capsys.readouterr().out.strip().splitlines()[-1])["vision"]
-    assert vision["frames"] == 10 and vision["lost_frames"] == 0
-    assert vision["lateral_estimate_rmse_m"] < 0.05  # a second of start-up; slow test below
+    assert vision["frames"] == 25 and vision["lost_frames"] == 0
+    # Scored from the walk's settling (2 s), as its other figures: 5 frames; slow test below.
+    assert vision["scored_from_s"] == 2.0 and vision["lateral_estimate_rmse_m"] < 0.02
     assert vision["ms_per_frame"] > vision["render_ms_per_frame"] > 0
     pngs = sorted(frames.glob("*.png"))
-    assert len(pngs) >= 9 and pngs[0].read_bytes()[:4] == b"\x89PNG"
-
-
-# Known gap (docs/hldu.md): through the S-curve's and the spline's inflections the camera's
-# heading estimate errs by ~20° RMS (lateral 7.7 cm) and the walk leaves the 5 cm band.
-INFLECTION = pytest.mark.xfail(strict=True, reason="vision heading through inflections")
+    assert len(pngs) >= 24 and pngs[0].read_bytes()[:4] == b"\x89PNG"
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("path", [
-    PathSpec(kind="arc", radius=1.0),
-    pytest.param(PathSpec(kind="s-curve"), marks=INFLECTION),
-    pytest.param(PathSpec(kind="spline", waypoints=[[0, 0], [1, 0.3], [2, -0.2], [3, 0.2],
-                                                    [4, 0.0]]), marks=INFLECTION)])
+    PathSpec(kind="arc", radius=1.0), PathSpec(kind="arc", radius=0.5), PathSpec(kind="s-curve"),
+    PathSpec(kind="spline", waypoints=[[0, 0], [1, 0.3], [2, -0.2], [3, 0.2], [4, 0.0]])])
 def test_the_full_loop_follows_paths_by_vision(path):
     # The figures: 20-25 s by vision without falling, lateral RMSE <= 5 cm, and the
     # camera's estimates within 2 cm and 3 deg RMS of the ground truth while walking.

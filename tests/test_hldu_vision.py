@@ -13,7 +13,14 @@ from pydrake.systems.sensors import CameraInfo, ImageIo, ImageRgba8U
 
 from drake_cpg.apps.walk import MakeWalkingDiagram, WalkScenario
 from drake_cpg.errors import InputError
-from drake_cpg.hldu.paths import PathSpec, heading_error, lateral_error, progress, sample
+from drake_cpg.hldu.paths import (
+    PathSpec,
+    heading_error,
+    lateral_error,
+    path_heading,
+    progress,
+    sample,
+)
 from drake_cpg.hldu.strip import AddPathStrip
 from drake_cpg.hldu.vision import (
     MARK_RGB,
@@ -24,7 +31,13 @@ from drake_cpg.hldu.vision import (
     VisionConfig,
     estimate_path,
     fit_path,
+    ground_weights,
+    odometry_step,
     project_to_ground,
+    propagate_estimate,
+    se2_apply,
+    se2_compose,
+    se2_inverse,
     strip_mask,
 )
 from drake_cpg.io import load_yaml_typed
@@ -117,8 +130,72 @@ def test_fit_drops_outliers_and_fails_as_nan():
     assert np.isnan(fit_path(np.zeros((10, 2)))).all()
 
 
+def test_weights_make_the_fit_describe_the_path_near_the_robot():
+    """0.3 m before the S-curve's inflection, with the centre line seen from 0.3 m behind to
+    1.5 m ahead (as the memory holds it), the path is no one circle: the weighted fit must
+    give the robot's own errors, where weighing all points alike misses by centimetres and
+    many degrees."""
+    path = PathSpec("s-curve")  # arcs of 2 m: the inflection at s = 2 m
+    s0 = 1.7
+    heading0 = path_heading(path, [s0])[0]
+    xy = sample(path, [s0])[0] + 0.04 * np.array([-math.sin(heading0), math.cos(heading0)])
+    yaw = heading0 + 0.1
+    s = progress(path, [xy])[0]
+    points = _in_robot_frame(sample(path, np.linspace(s - 0.3, s + 1.5, 200)), (*xy, yaw))
+    truth = lateral_error(path, [xy])[0], heading_error(path, [xy], [yaw])[0]
+    weighted = fit_path(points, weights=ground_weights(points, 0.2))
+    uniform = fit_path(points)
+    assert weighted[0] == pytest.approx(truth[0], abs=3e-3)
+    assert weighted[1] == pytest.approx(truth[1], abs=math.radians(0.5))
+    assert abs(uniform[0] - truth[0]) > 0.01 and abs(uniform[1] - truth[1]) > math.radians(5)
+
+
+@pytest.mark.parametrize("path", [PathSpec(), PathSpec("arc", 0.6, "left"),
+                                  PathSpec("arc", 1.5, "right")])
+def test_an_estimate_carried_along_is_the_errors_where_the_robot_got_to(path):
+    """The errors at one pose, carried by the move to another (up to 0.3 m on and 0.1 m off
+    the path, turned up to 0.3 rad), must be the errors at the other, exactly."""
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        a = np.array([*rng.uniform([0.2, -0.1], [1.0, 0.1]), rng.uniform(-0.3, 0.3)])
+        b = a + rng.uniform([-0.3, -0.1, -0.3], [0.3, 0.1, 0.3])
+        poses = []
+        for x, y, dyaw in (a, b):
+            s0 = progress(path, [[x, 0.0]])[0] if path.kind == "straight" else x
+            heading0 = path_heading(path, [s0])[0]
+            xy = sample(path, [s0])[0] + y * np.array([-math.sin(heading0),
+                                                        math.cos(heading0)])
+            poses.append(np.array([*xy, heading0 + dyaw]))
+        truth = [np.array([lateral_error(path, [p[:2]])[0],
+                           heading_error(path, [p[:2]], [p[2]])[0], path.curvature])
+                 for p in poses]
+        moved = se2_compose(se2_inverse(poses[0]), poses[1])
+        assert propagate_estimate(truth[0], moved) == pytest.approx(truth[1], abs=1e-9)
+
+
+def test_odometry_keeps_the_loaded_foot_where_it_is():
+    """Feet planted in turn while G walks and turns: from the soles' positions in G and the
+    yaw, odometry_step must give G's pose in O exactly, and the feet where they are."""
+    rng = np.random.default_rng(4)
+    G = np.array([0.1, -0.2, 0.3])  # G's pose in O, a world-fixed frame
+    feet = se2_apply(G, np.array([[0.0, 0.05], [0.0, -0.05]]))
+    feet_O = feet.copy()
+    for k in range(30):
+        stance = k % 2
+        G = se2_compose(G, rng.uniform([0.0, -0.01, -0.1], [0.03, 0.01, 0.1]))
+        side = 0.05 if stance == 1 else -0.05  # the swing foot lands beside G
+        feet[1 - stance] = se2_apply(G, np.array([[rng.uniform(0, 0.04), -side]]))[0]
+        soles_G = se2_apply(se2_inverse(G), feet)
+        got, feet_O = odometry_step(feet_O, soles_G, stance, G[2])
+        assert got == pytest.approx(G, abs=1e-12)
+        assert feet_O == pytest.approx(feet, abs=1e-12)
+
+
 @pytest.mark.parametrize("config, msg", [
     (VisionConfig(min_redness=0.0), "min_redness must be > 0"),
+    (VisionConfig(memory_s=-1.0), "memory_s must be >= 0"),
+    (VisionConfig(memory_points=2), "memory_points must be a whole number >= 3"),
+    (VisionConfig(weight_radius_m=0.0), "weight_radius_m must be > 0"),
     (VisionConfig(min_pixels=2), "min_pixels must be a whole number >= 3"),
     (VisionConfig(max_range_m=float("nan")), "max_range_m must be finite"),
 ])
@@ -212,12 +289,15 @@ def frames(kinematics):
             "X_GC": kinematics.camera_in_ground(q, 0.0, 0.0)}
 
 
-def _vision_with_fixed_inputs(image: np.ndarray, state: np.ndarray):
-    vision = PathVision(CAMERA)
+def _vision_with_fixed_inputs(image: np.ndarray, state: np.ndarray,
+                              config: VisionConfig | None = None):
+    vision = PathVision(CAMERA, config)
     context = vision.CreateDefaultContext()
     _fix_image(vision.color_image_input, context, image)
     vision.estimated_state_input.FixValue(context, state)
     vision.torso_attitude_input.FixValue(context, np.zeros(2))
+    vision.torso_yaw_input.FixValue(context, [0.0])
+    vision.foot_forces_input.FixValue(context, [25.0, 25.0])
     return vision, context
 
 
@@ -234,7 +314,9 @@ def _outputs(vision, context):
 
 def test_path_vision_sees_then_loses_and_holds(frames):
     state = np.concatenate([frames["q"], np.zeros(len(MOTORS))])
-    vision, context = _vision_with_fixed_inputs(frames["seen"], state)
+    # Every point of a frame remembered: the first estimate is that frame's alone.
+    vision, context = _vision_with_fixed_inputs(frames["seen"], state,
+                                                VisionConfig(memory_points=10_000))
     assert _outputs(vision, context)[1] == 1.0  # nothing seen yet
     simulator = Simulator(vision, context)
     simulator.AdvanceTo(0.05)  # t = 0: only the camera pose of the first frame is stored
@@ -248,14 +330,18 @@ def test_path_vision_sees_then_loses_and_holds(frames):
     assert estimate == pytest.approx(expected.vector(), abs=1e-12)
     assert estimate[0] == pytest.approx(0.03, abs=5e-3)
     assert estimate[1] == pytest.approx(math.radians(5), abs=math.radians(1))
-    # The strip leaves the view: the flag rises, the last estimate stays.
+    # The strip leaves the view: the memory keeps the path for memory_s (3 s), then the flag
+    # rises; the estimate stays (the robot does not move).
     _fix_image(vision.color_image_input, context, frames["empty"])
-    simulator.AdvanceTo(0.35)
+    simulator.AdvanceTo(3.05)
     held, lost = _outputs(vision, context)
-    assert lost == 1.0 and held == pytest.approx(estimate)
+    assert lost == 0.0 and held == pytest.approx(estimate, abs=1e-12)
+    simulator.AdvanceTo(3.25)
+    held, lost = _outputs(vision, context)
+    assert lost == 1.0 and held == pytest.approx(estimate, abs=1e-12)
     # Broken encoders (a diverged simulation): no NaN comes out.
     vision.estimated_state_input.FixValue(context, np.full(2 * len(MOTORS), np.nan))
-    simulator.AdvanceTo(0.55)
+    simulator.AdvanceTo(3.55)
     held, lost = _outputs(vision, context)
     assert np.isfinite(held).all() and held == pytest.approx(estimate)
 
@@ -274,8 +360,8 @@ def _standing_vision_diagram(path: PathSpec, record_dir=None):
     AddPathStrip(builder, path, 3.0)
     camera = AddNaoCamera(builder, nao, CAMERA)
     attitude = AddTorsoAttitude(builder, sensors)
-    vision = AddPathVision(builder, camera, sensors.estimated_state,
-                           attitude.torso_attitude_output)
+    vision = AddPathVision(builder, camera, sensors.estimated_state, attitude,
+                           sensors.foot_forces)
     if record_dir is not None:
         AddCameraRecorder(builder, camera, record_dir)
     return builder.Build(), nao, vision
@@ -310,6 +396,37 @@ def test_standing_nao_sees_where_it_stands_through_its_own_sensors(tmp_path):
     png = ImageIo().Load(tmp_path / "frames" / "frame_00002.png").data
     marked = (png[..., :3] == MARK_RGB).all(axis=-1)
     assert marked.sum() > 300 and marked[-1].any()
+
+
+def test_while_walking_odometry_follows_the_torso():
+    """3 s of walking along the R = 1 m arc by vision: where odometry (encoders, FSRs, gyro)
+    puts the robot against the plant's torso pose from the start (a foot that slips, a wrong
+    stance, a frame composed the wrong way round would all show)."""
+    scenario = WalkScenario(path=PathSpec("arc", 1.0), simulation_duration=3.0)
+    scenario.hldu.mode = "vision"
+    built = MakeWalkingDiagram(scenario)
+    simulator = Simulator(built.diagram)
+    built.initialize(simulator.get_mutable_context())
+    ApplySimulatorConfig(fixed_step_config(scenario.simulator, 1e-3), simulator)
+    plant = built.nao.plant
+    start = None
+    for t in np.arange(0.5, 3.01, 0.5):
+        simulator.AdvanceTo(t)
+        root = simulator.get_context()
+        x, y, yaw = torso_pose(plant.get_state_output_port().Eval(
+            plant.GetMyContextFromRoot(root))[None, :])[0]
+        truth = np.array([x, y, yaw])
+        if start is None:  # O is the first G: compare moves from 0.5 s on
+            start, odometry0 = truth, built.vision.odometry_pose(
+                built.vision.GetMyContextFromRoot(root))
+            continue
+        moved = se2_compose(se2_inverse(start), truth)
+        odometry = se2_compose(se2_inverse(odometry0), built.vision.odometry_pose(
+            built.vision.GetMyContextFromRoot(root)))
+        # Measured: up to 1.6 cm and 0.9° (at the gait's onset, 1 s).
+        assert np.hypot(*(odometry[:2] - moved[:2])) < 0.025
+        assert abs(math.remainder(odometry[2] - moved[2], 2 * math.pi)) < math.radians(1.5)
+    assert np.hypot(*moved[:2]) > 0.2  # it did walk
 
 
 def test_recorder_marks_exactly_the_strip(frames, tmp_path):

@@ -232,8 +232,8 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
         builder.Connect(nao.plant.get_state_output_port(), hldu.nao_state_input)
     else:
         camera = AddNaoCamera(builder, nao, config.camera)
-        vision = AddPathVision(builder, camera, sensors.estimated_state,
-                               attitude.torso_attitude_output, config.vision)
+        vision = AddPathVision(builder, camera, sensors.estimated_state, attitude,
+                               felt.foot_forces, config.vision, scenario.sensor_period_s)
         builder.Connect(vision.path_estimate_output, hldu.path_estimate_input)
         builder.Connect(vision.path_lost_output, hldu.path_lost_input)
         if scenario.camera_record:
@@ -314,12 +314,13 @@ def walk_summary(scenario: WalkScenario, built: WalkingDiagram, policy: Policy, 
                  wall: float, counters_before=(0, 0.0, 0.0)) -> dict:
     """summarise_walk over the scenario's path and payoff, the policy the CPG layer started
     with, and (vision) how the camera saw the path since `counters_before`."""
+    settle_s = scenario.onset_s + 1.0
     summary = summarise_walk(logs, scenario.path, scenario.simulation_duration, wall,
-                             scenario.payoff, settle_s=scenario.onset_s + 1.0)
+                             scenario.payoff, settle_s=settle_s)
     summary["policy"] = dataclasses.asdict(policy)
     if built.vision is not None:
         frames, render_s, processing_s = (a - b for a, b in zip(built.vision_counters(),
                                                                 counters_before, strict=True))
         summary["vision"] = vision_summary(logs, scenario.path, scenario.hldu.camera.period_s,
-                                           frames, render_s, processing_s)
+                                           frames, render_s, processing_s, settle_s)
     return summary

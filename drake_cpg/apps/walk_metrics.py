@@ -57,18 +57,20 @@ def summarise_walk(logs: RunLogs, path: PathSpec, duration: float, wall: float,
 
 
 def vision_summary(logs: RunLogs, path: PathSpec, period_s: float, frames: int,
-                   render_s: float, processing_s: float) -> dict:
+                   render_s: float, processing_s: float, from_s: float = 0.0) -> dict:
     """How well the camera saw the path: its estimates against the plant's ground truth at
-    the instants their images were taken (frame k's estimate, held from the update at k·P,
-    describes the image of (k − 1)·P), over the frames that saw the path; and the wall time
-    per frame of rendering and processing."""
+    the instants they describe (the estimate held from the update at k·P describes the robot
+    at k·P, drake_cpg.hldu.vision.PathVision), over the frames from `from_s` on that saw the
+    path (the walk scores them from its settling time, as its other figures); the frames lost
+    (path_lost) over the whole run; the wall time per frame of rendering and processing."""
     t, state = logs.t, logs["plant_state"]
     pose = torso_pose(state)
     s = progress(path, pose[:, :2])
     k = np.arange(2, int(t[-1] / period_s))
     held = np.minimum(np.searchsorted(t, (k + 0.5) * period_s), len(t) - 1)
-    taken = np.minimum(np.searchsorted(t, (k - 1) * period_s - 1e-9), len(t) - 1)
-    seen = logs["vision_lost"][held, 0] < 0.5
+    taken = np.minimum(np.searchsorted(t, k * period_s - 1e-9), len(t) - 1)
+    saw = logs["vision_lost"][held, 0] < 0.5
+    seen = saw & (k * period_s >= from_s - 1e-9)
     estimate = logs["vision_estimate"][held][seen]
     lateral = lateral_error(path, pose[taken, :2][seen], s=s[taken][seen])
     heading = heading_error(path, pose[taken, :2][seen], pose[taken, 2][seen], s=s[taken][seen])
@@ -78,7 +80,7 @@ def vision_summary(logs: RunLogs, path: PathSpec, period_s: float, frames: int,
 
     per_frame = 1e3 / max(frames, 1)
     return {
-        "frames": int(frames), "lost_frames": int((~seen).sum()),
+        "frames": int(frames), "lost_frames": int((~saw).sum()), "scored_from_s": from_s,
         "lateral_estimate_rmse_m": rms(estimate[:, 0] - lateral),
         "heading_estimate_rmse_deg": math.degrees(rms(np.angle(np.exp(
             1j * (estimate[:, 1] - heading))))),

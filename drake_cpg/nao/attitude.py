@@ -5,6 +5,7 @@
 | imu_integral (Drake Integrator) / y0 | 6    | rad, m/s   | ∫ gyro dt, ∫ accelerometer dt  |
 | torso_attitude / imu_integral (in)   | 6    | rad, m/s   | as above, torso axes           |
 | torso_attitude / torso_attitude      | 2    | rad        | roll, pitch of the torso       |
+| torso_attitude / torso_yaw           | 1    | rad        | yaw turned since the start     |
 
 Roll φ and pitch θ are the first two of the torso's roll-pitch-yaw angles (R = Rz(ψ) Ry(θ)
 Rx(φ), Drake's RollPitchYaw) in a level frame, one whose z axis points against gravity: on a
@@ -35,6 +36,10 @@ than decaying with τ (NAO set on a 5° slope rocks as it settles, and its first
 0.5°). It is the Euler-angle form of the complementary filter on SO(3) of Mahony, Hamel &
 Pflimlin, "Nonlinear complementary filters on the special orthogonal group", IEEE Trans.
 Automatic Control 53(5), 2008, doi:10.1109/TAC.2008.923738.
+
+Yaw has no gravity reference: torso_yaw is the gyro's alone, ψ' = (sin φ ω_y + cos φ ω_z) /
+cos θ integrated from 0 at the first reading (dead reckoning: it drifts with the gyro's bias,
+and the HLDU's vision uses it only over seconds).
 
 ω and f are the means of the IMU signals over the period, as an IMU's anti-aliasing filter
 delivers them: a Drake Integrator of Drake's ideal Gyroscope and Accelerometer signals, differenced
@@ -87,6 +92,12 @@ def roll_pitch_rates(angles, omega) -> np.ndarray:
                      np.cos(phi) * wy - np.sin(phi) * wz])
 
 
+def yaw_rate(angles, omega) -> float:
+    """ψ' rad/s from the body rates ω (3,) rad/s at (φ, θ) rad."""
+    (phi, theta), (_, wy, wz) = angles, omega
+    return float((np.sin(phi) * wy + np.cos(phi) * wz) / np.cos(theta))
+
+
 def gravity_like(f, gate: float) -> bool:
     """Whether an accelerometer reading f (3,) m/s² is within gate × g of g in size."""
     return abs(float(np.linalg.norm(f)) - GRAVITY) <= gate * GRAVITY
@@ -108,8 +119,9 @@ class TorsoAttitude(LeafSystem):
     """The complementary filter (module docstring) as a discrete system updated every
     `period_s` from the integrals of the gyro and accelerometer signals (ports in the module
     table). State: roll, pitch (rad), a started flag, the integrals at the last update (6), a
-    have-previous flag, the time since the start (s). The output is 0 until the first mean
-    reading within the gravity gate."""
+    have-previous flag, the time since the start (s), the yaw (rad). torso_attitude is 0 until
+    the first mean reading within the gravity gate; torso_yaw integrates from the first mean
+    reading."""
 
     def __init__(self, config: AttitudeConfig | None = None):
         super().__init__()
@@ -118,10 +130,12 @@ class TorsoAttitude(LeafSystem):
         self.imu_integral_input = self.DeclareVectorInputPort("imu_integral", 6)
         # roll, pitch, started (0: no angles yet), previous integrals (6), have previous,
         # time since the start
-        self._state = self.DeclareDiscreteState(11)
+        self._state = self.DeclareDiscreteState(12)
         self.DeclarePeriodicDiscreteUpdateEvent(config.period_s, 0.0, self.Update)
         self.torso_attitude_output = self.DeclareVectorOutputPort(
             "torso_attitude", 2, self.CalcAttitude, {self.discrete_state_ticket(self._state)})
+        self.torso_yaw_output = self.DeclareVectorOutputPort(
+            "torso_yaw", 1, self.CalcYaw, {self.discrete_state_ticket(self._state)})
 
     def Update(self, context, discrete_state):
         x = context.get_discrete_state(self._state).get_value().copy()
@@ -130,6 +144,9 @@ class TorsoAttitude(LeafSystem):
         if x[9] == 1.0:
             mean = (integral - x[3:9]) / c.period_s
             omega, f = mean[:3], mean[3:]
+            turned = c.period_s * yaw_rate(x[:2], omega)
+            if np.isfinite(turned):
+                x[11] = np.remainder(x[11] + turned + np.pi, 2 * np.pi) - np.pi
             if x[2] == 0.0:
                 if gravity_like(f, c.gravity_gate):
                     x[:3] = [*accelerometer_roll_pitch(f), 1.0]
@@ -144,6 +161,9 @@ class TorsoAttitude(LeafSystem):
 
     def CalcAttitude(self, context, output: BasicVector):
         output.SetFromVector(context.get_discrete_state(self._state).get_value()[:2])
+
+    def CalcYaw(self, context, output: BasicVector):
+        output.SetFromVector(context.get_discrete_state(self._state).get_value()[11:])
 
 
 def AddTorsoAttitude(builder: DiagramBuilder, sensors: NaoSensors,

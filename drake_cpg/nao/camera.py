@@ -195,6 +195,12 @@ class HeadCameraKinematics:
     def camera_in_ground(self, motor_angles, roll: float, pitch: float) -> RigidTransform:
         """X_GC: the camera's optical frame C in the ground frame G, from the motor angles
         (25, rad, MOTORS order) and the torso's roll and pitch (rad, from the IMU)."""
+        return self.ground_poses(motor_angles, roll, pitch)[0]
+
+    def ground_poses(self, motor_angles, roll: float, pitch: float
+                     ) -> tuple[RigidTransform, np.ndarray]:
+        """(X_GC, soles): the camera's pose in G as camera_in_ground, and where the soles are
+        in G, (2, 2) x, y m in SOLES order (left, right); one kinematic pass."""
         q = np.asarray(motor_angles, dtype=float)
         if q.shape != (len(MOTORS),) or not np.all(np.isfinite(q)):
             raise InputError(f"motor angles must be {len(MOTORS)} finite values, got shape "
@@ -206,6 +212,8 @@ class HeadCameraKinematics:
         plant.SetFreeBodyPose(ctx, self._torso, RigidTransform(RollPitchYaw(roll, pitch, 0.0),
                                                                np.zeros(3)))
         world = plant.world_frame()
-        ground_z = min(s.CalcPose(ctx, world).translation()[2] for s in self._soles)
+        X_WS = [s.CalcPose(ctx, world) for s in self._soles]
+        ground_z = min(X.translation()[2] for X in X_WS)
+        soles = np.array([X.translation()[:2] for X in X_WS])
         X_WC = self._camera.CalcPose(ctx, world)
-        return RigidTransform([0.0, 0.0, -ground_z]) @ X_WC
+        return RigidTransform([0.0, 0.0, -ground_z]) @ X_WC, soles
