@@ -82,16 +82,17 @@ def test_attitude_config_loads_from_yaml():
         AttitudeConfig(time_constant_s=1.5)
 
 
-def _stand(world: WorldConfig, config: AttitudeConfig, push: PushConfig, duration: float):
-    """A standing NAO with the filter; returns the logs: estimate, plant state, raw
-    accelerometer."""
+def _stand(world: WorldConfig, config: AttitudeConfig, push: PushConfig, duration: float,
+           time_step: float = 0.0):
+    """A standing NAO with the filter (its IMU integral at `time_step`, AddTorsoAttitude);
+    returns the logs: estimate, plant state, raw accelerometer."""
     builder = DiagramBuilder()
     nao, sensors, llj = AddNaoWithLlj(builder, world, LljConfig())
     pose = builder.AddNamedSystem("desired_pose", ConstantVectorSource(
         np.concatenate([motor_stand_pose(), np.zeros(len(MOTORS))])))
     ConnectDesiredState(builder, nao, llj, pose.get_output_port())
     AddTorsoPush(builder, nao, push)
-    attitude = AddTorsoAttitude(builder, sensors, config)
+    attitude = AddTorsoAttitude(builder, sensors, config, time_step)
     logs = add_logs(builder, {"estimate": attitude.torso_attitude_output,
                               "plant_state": nao.plant.get_state_output_port(),
                               "accelerometer": sensors.accelerometer})
@@ -133,6 +134,16 @@ def test_through_a_push_the_gyro_keeps_the_attitude():
     assert np.degrees(np.abs(truth[window, 1]).max()) > 1.0  # the push did tilt the torso
     error = np.degrees(np.abs(logs["estimate"] - truth)[window])
     assert error.max() < 1.0
+
+
+def test_the_integral_summed_at_the_plant_step_is_the_integrated_one():
+    """The discrete IMU integral (no continuous state) must give the continuous one's
+    estimates through a push, to rounding."""
+    push = PushConfig(impulse_Ns=1.0, start_s=0.3)
+    a = _stand(WorldConfig(), AttitudeConfig(), push, 0.8)
+    b = _stand(WorldConfig(), AttitudeConfig(), push, 0.8, WorldConfig().plant.time_step)
+    assert np.degrees(np.abs(a["estimate"][-1])).max() > 0.1  # something to estimate
+    np.testing.assert_allclose(b["estimate"], a["estimate"], rtol=0, atol=1e-12)
 
 
 def test_a_start_taken_while_moving_is_forgotten_within_the_time_constant():

@@ -225,7 +225,9 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
     AddPathStrip(builder, path, min(reach, path_length(path)))
     extra = {"command": hldu.command_output, "path_errors": hldu.path_errors_output}
     balanced = scenario.feedback_pathways and scenario.balance.active()
-    attitude = (AddTorsoAttitude(builder, felt)
+    # The IMU's integral summed at the plant step, unless noise or a delay update the
+    # signals at those instants too: a sum there would read them before their update.
+    attitude = (AddTorsoAttitude(builder, felt, time_step=0.0 if noise else time_step)
                 if balanced or config.mode == "vision" else None)
     camera = vision = None
     if config.mode == "ground-truth":

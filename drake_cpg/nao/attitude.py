@@ -2,7 +2,7 @@
 
 | system / port                        | size | unit       | layout                         |
 |--------------------------------------|-----:|------------|--------------------------------|
-| imu_integral (Drake Integrator) / y0 | 6    | rad, m/s   | ∫ gyro dt, ∫ accelerometer dt  |
+| imu_integral (Drake integrator) / y0 | 6    | rad, m/s   | ∫ gyro dt, ∫ accelerometer dt  |
 | torso_attitude / imu_integral (in)   | 6    | rad, m/s   | as above, torso axes           |
 | torso_attitude / torso_attitude      | 2    | rad        | roll, pitch of the torso       |
 
@@ -37,10 +37,12 @@ Pflimlin, "Nonlinear complementary filters on the special orthogonal group", IEE
 Automatic Control 53(5), 2008, doi:10.1109/TAC.2008.923738.
 
 ω and f are the means of the IMU signals over the period, as an IMU's anti-aliasing filter
-delivers them: a Drake Integrator of Drake's ideal Gyroscope and Accelerometer signals, differenced
-at each update. Point samples alias the foot impacts: on a 10 s walk they drifted the
-gyro-integrated pitch by 2° and biased the filtered pitch by 1°, where the means err by
-0.15° on average (τ = 2 s).
+delivers them: the integral of Drake's ideal Gyroscope and Accelerometer signals, differenced
+at each update. On a discrete plant the signals change only at its steps, and the integral is
+summed there (DiscreteTimeIntegrator at the plant step: the same sums, without the continuous
+state that would make the Simulator integrate). Point samples alias the foot impacts: on a
+10 s walk they drifted the gyro-integrated pitch by 2° and biased the filtered pitch by 1°,
+where the means err by 0.15° on average (τ = 2 s).
 """
 
 # No `from __future__ import annotations`: AttitudeConfig is loaded by yaml_load_typed.
@@ -49,7 +51,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, DiagramBuilder, LeafSystem
-from pydrake.systems.primitives import Integrator, Multiplexer
+from pydrake.systems.primitives import DiscreteTimeIntegrator, Integrator, Multiplexer
 
 from drake_cpg.io import require_finite
 from drake_cpg.nao.sensors import NaoSensors
@@ -147,13 +149,19 @@ class TorsoAttitude(LeafSystem):
 
 
 def AddTorsoAttitude(builder: DiagramBuilder, sensors: NaoSensors,
-                     config: AttitudeConfig | None = None) -> TorsoAttitude:
+                     config: AttitudeConfig | None = None, time_step: float = 0.0
+                     ) -> TorsoAttitude:
     """Adds the filter (named torso_attitude) on NAO's gyro and accelerometer, through
     imu_mux and imu_integral (Drake's Multiplexer and Integrator: the signals' integrals, whose
-    differences are the IMU's period means)."""
+    differences are the IMU's period means). time_step: the plant's step; > 0 sums the
+    integral at each step (DiscreteTimeIntegrator: no continuous state), 0 integrates it."""
     attitude = builder.AddNamedSystem("torso_attitude", TorsoAttitude(config))
     mux = builder.AddNamedSystem("imu_mux", Multiplexer([3, 3]))
-    integral = builder.AddNamedSystem("imu_integral", Integrator(6))
+    # A discrete update at a plant step reads the plant's new state (the plant steps by an
+    # unrestricted update, applied first): it sums the signal held over the coming step, as
+    # the continuous integral does.
+    integral = builder.AddNamedSystem("imu_integral", DiscreteTimeIntegrator(6, time_step)
+                                      if time_step > 0 else Integrator(6))
     builder.Connect(sensors.gyro, mux.get_input_port(0))
     builder.Connect(sensors.accelerometer, mux.get_input_port(1))
     builder.Connect(mux.get_output_port(), integral.get_input_port())
