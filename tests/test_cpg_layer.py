@@ -329,6 +329,15 @@ def test_discrete_layer_reproduces_the_continuous_one():
     assert np.abs(np.diff(continuous[:25], axis=1)).max() > 1e-3  # the targets move
 
 
+def test_the_warm_up_compiles_what_the_discrete_layer_runs():
+    # A kernel compiled (or loaded) inside AdvanceTo costs the run up to a second.
+    step = layer_module.layer_step_kernel.compiled
+    CpgLayer(_set(), time_step=1e-3)
+    compiled = len(step.signatures)
+    _driven_layer(1e-3)
+    assert len(step.signatures) == compiled
+
+
 def test_discrete_layer_refuses_a_negative_time_step():
     with pytest.raises(InputError, match="time step must be >= 0"):
         CpgLayer(_set(), time_step=-1e-3)

@@ -367,8 +367,9 @@ def _warm_up(r: LayerReadout) -> None:
     layer_targets(r, s, ds, turn, dturn, 0.0, policy, True, 1.0)
     full = held_state(r, policy, 0.0)
     full.setflags(write=False)  # the discrete layer reads its state through read-only views
+    fresh = full[-HELD_INPUTS:].copy()  # and its inputs from a writable array
     for sampled in (True, False):
-        layer_step_kernel.compiled(full, 0.0, 1e-3, full[-HELD_INPUTS:], sampled, True, 1.0,
+        layer_step_kernel.compiled(full, 0.0, 1e-3, fresh, sampled, True, 1.0,
                                    r.net.frequency, r.oscillators, r.load, r.targets,
                                    np.empty_like(full), np.empty(2 * len(MOTORS)))
 
