@@ -20,6 +20,7 @@ from drake_cpg.hldu.paths import (
     lateral_error,
     load_waypoints,
     make_path,
+    path_errors,
     path_heading,
     path_length,
     progress,
@@ -151,6 +152,19 @@ def _polyline_distance(ref, xy):
     rows = np.arange(len(xy))
     side = np.sign(seg[i, 0] * e[rows, i, 1] - seg[i, 1] * e[rows, i, 0])
     return dist[rows, i], side
+
+
+@pytest.mark.parametrize("path", PATHS, ids=IDS)
+def test_path_errors_are_the_four_queries_from_one_search(path):
+    rng = np.random.default_rng(3)
+    xy, yaw = rng.uniform(-1.0, 2.0, (50, 2)), rng.uniform(-3.0, 3.0, 50)
+    near = rng.uniform(0.0, 2.0, 50)
+    s, lateral, heading, ahead = path_errors(path, xy, yaw, 0.2, near=near)
+    np.testing.assert_array_equal(s, closest_point(path, xy, near=near)[0])
+    np.testing.assert_array_equal(lateral, lateral_error(path, xy, s=s))
+    np.testing.assert_array_equal(heading, heading_error(path, xy, yaw, s=s))
+    np.testing.assert_array_equal(ahead, curvature_ahead(path, xy, 0.2, s=s))
+    assert np.ptp(lateral) > 0.1 and np.ptp(heading) > 0.1
 
 
 @pytest.mark.parametrize("path", PATHS, ids=IDS)

@@ -147,11 +147,8 @@ class Hldu(LeafSystem):
         if c.mode == "ground-truth":
             geometry = context.get_abstract_parameter(self._path_index).get_value().geometry
             xy, yaw = torso_xy_yaw(self.nao_state_input.Eval(context))
-            xy = xy[None, :]
-            s = float(paths.closest_point(geometry, xy, near=s)[0][0])
-            lateral = float(paths.lateral_error(geometry, xy, s=[s])[0])
-            heading = float(paths.heading_error(geometry, xy, [yaw], s=[s])[0])
-            ahead = float(paths.curvature_ahead(geometry, xy, c.lookahead_m, s=[s])[0])
+            s, lateral, heading, ahead = (float(v[0]) for v in paths.path_errors(
+                geometry, xy[None, :], [yaw], c.lookahead_m, near=s))
             if c.lateral_noise_m or c.heading_noise_rad:
                 noise = np.random.Generator(np.random.Philox(key=c.seed, counter=int(step))
                                             ).standard_normal(2)

@@ -20,6 +20,7 @@ either, and arrays: arc lengths s (N,) m from the start, positions xy (N, 2) m, 
 | `progress(path, xy, start=None)`          | arc length along a trajectory xy (N,) m         |
 | `curvature(path, s)`                      | signed curvature (N,) 1/m, + turning left       |
 | `curvature_ahead(path, xy, d, s=None)`    | curvature d m past the nearest point (N,) 1/m   |
+| `path_errors(path, xy, yaw, d, near=None)` | s, lateral, heading, curvature ahead, one search |
 | `path_heading(path, s)`                   | tangent heading (N,) rad, continuous in s       |
 | `sample(path, s)`                         | path points (N, 2) m                            |
 | `path_length(path)`                       | m; inf for straight and arc                     |
@@ -450,15 +451,22 @@ def lateral_error(path, xy, s=None) -> np.ndarray:
     of the direction of travel; s None: each row's nearest point (the signed distance)."""
     g, z = _geometry(path), _z(xy)
     p, h, _ = g._eval(_where(g, z, s))
+    return _lateral(z, p, h)
+
+
+def _lateral(z, p, h) -> np.ndarray:
     return ((z - p) * np.exp(-1j * h)).imag
+
+
+def _heading(yaw, h) -> np.ndarray:
+    return np.angle(np.exp(1j * (np.asarray(yaw, dtype=float) - h)))
 
 
 def heading_error(path, xy, yaw, s=None) -> np.ndarray:
     """Robot yaw minus the path tangent's heading at arc length s (None: each row's nearest
     point), wrapped to (−π, π]."""
     g = _geometry(path)
-    h = g._eval(_where(g, _z(xy), s))[1]
-    return np.angle(np.exp(1j * (np.asarray(yaw, dtype=float) - h)))
+    return _heading(yaw, g._eval(_where(g, _z(xy), s))[1])
 
 
 def curvature(path, s) -> np.ndarray:
@@ -471,6 +479,17 @@ def curvature_ahead(path, xy, lookahead: float, s=None) -> np.ndarray:
     g, z = _geometry(path), _z(xy)
     require_finite("lookahead", lookahead, nonnegative=True)
     return g._eval(_where(g, z, s) + lookahead)[2]
+
+
+def path_errors(path, xy, yaw, lookahead: float, near=None) -> tuple[np.ndarray, ...]:
+    """(s, lateral error, heading error, curvature ahead), each (N,), at each row's nearest
+    point (`near` as in closest_point): what closest_point, lateral_error, heading_error and
+    curvature_ahead give there, from one search (the HLDU's query every 10 ms)."""
+    g, z = _geometry(path), _z(xy)
+    require_finite("lookahead", lookahead, nonnegative=True)
+    s = g._closest(z, near)
+    p, h, _ = g._eval(s)
+    return s, _lateral(z, p, h), _heading(yaw, h), g._eval(s + lookahead)[2]
 
 
 def path_heading(path, s) -> np.ndarray:
