@@ -44,13 +44,26 @@ def center_of_pressure(fsr_forces: np.ndarray, positions: np.ndarray | None = No
                        ) -> tuple[np.ndarray, np.ndarray]:
     """Per-foot total force (2,) and centre of pressure (4,) from the eight FSR forces (N)."""
     positions = fsr_positions() if positions is None else positions
-    f = np.asarray(fsr_forces, dtype=float).reshape(2, 4)
-    totals = f.sum(axis=1)
-    cop = np.zeros((2, 2))
-    loaded = totals > UNLOADED_N
-    cop[loaded] = (np.einsum("fk,fkd->fd", f, positions.reshape(2, 4, 2))[loaded]
-                   / totals[loaded, None])
-    return totals, cop.ravel()
+    totals, cop = foot_readings(np.asarray(fsr_forces, dtype=float).ravel().tolist(),
+                                positions.tolist())
+    return np.array(totals), np.array(cop)
+
+
+def foot_readings(forces: list[float], positions: list[list[float]]
+                  ) -> tuple[list[float], list[float]]:
+    """center_of_pressure on lists: eight numbers cost less in plain Python than in numpy
+    (the sensor computes them twice per 10 ms)."""
+    totals, cop = [], []
+    for foot in range(2):
+        f, p = forces[4 * foot:4 * foot + 4], positions[4 * foot:4 * foot + 4]
+        total = f[0] + f[1] + f[2] + f[3]
+        totals.append(total)
+        if total > UNLOADED_N:
+            cop += [(f[0] * p[0][d] + f[1] * p[1][d] + f[2] * p[2][d] + f[3] * p[3][d]) / total
+                    for d in range(2)]
+        else:
+            cop += [0.0, 0.0]
+    return totals, cop
 
 
 class FootPressureSensor(LeafSystem):
@@ -71,7 +84,7 @@ class FootPressureSensor(LeafSystem):
                     self._slot[gid] = FSRS.index(name)
         if len(self._slot) != len(FSRS):
             raise ValueError(f"found {len(self._slot)} FSR spheres in the model, expected 8")
-        self._positions = fsr_positions()
+        self._positions = fsr_positions().tolist()
         self.contact_results_input = self.DeclareAbstractInputPort(
             "contact_results", nao.plant.get_contact_results_output_port().Allocate())
         # The three outputs share one pass over the contacts (the pybind calls dominate):
@@ -92,7 +105,7 @@ class FootPressureSensor(LeafSystem):
 
     def _calc_readings(self, context, value) -> None:
         results: ContactResults = self.contact_results_input.Eval(context)
-        forces = np.zeros(8)
+        forces = [0.0] * 8
         slots = self._slot
         for i in range(results.num_point_pair_contacts()):
             info = results.point_pair_contact_info(i)
@@ -104,9 +117,9 @@ class FootPressureSensor(LeafSystem):
                     continue
             # Normal component of the contact force; its sign depends on which of the two
             # geometries Drake calls A, its size does not.
-            forces[slot] += abs(info.contact_force() @ pair.nhat_BA_W)
-        totals, cop = center_of_pressure(forces, self._positions)
-        value.set_value(np.concatenate([forces, totals, cop]))
+            forces[slot] += abs(float(info.contact_force() @ pair.nhat_BA_W))
+        totals, cop = foot_readings(forces, self._positions)
+        value.set_value(np.array(forces + totals + cop))
 
 
 @dataclass
