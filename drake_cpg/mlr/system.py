@@ -27,7 +27,8 @@ import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
 from drake_cpg.errors import InputError
 from drake_cpg.io import require_finite
@@ -110,12 +111,15 @@ class MlrPolicy(LeafSystem):
         self.curvatures = np.array(params.curvatures, dtype=float)
         self._knots_index = self.DeclareNumericParameter(BasicVector(params.matrix().ravel()))
         self.command_input = self.DeclareVectorInputPort("command", 2)
+        ticket = {self.all_input_ports_ticket(), self.all_parameters_ticket()}
+        # Both outputs come from one interpolation per command.
+        self._command_cache = self.DeclareCacheEntry(
+            "policy_and_yaw_rate", ValueProducer(allocate=lambda: AbstractValue.Make(None),
+                                                 calc=self._calc_command), ticket)
         self.policy_output = self.DeclareVectorOutputPort(
-            "policy", len(NAMES), self.CalcPolicy,
-            {self.all_input_ports_ticket(), self.all_parameters_ticket()})
+            "policy", len(NAMES), self.CalcPolicy, ticket)
         self.yaw_rate_command_output = self.DeclareVectorOutputPort(
-            "yaw_rate_command", 1, self.CalcYawRate,
-            {self.all_input_ports_ticket(), self.all_parameters_ticket()})
+            "yaw_rate_command", 1, self.CalcYawRate, ticket)
 
     def knots(self, context) -> np.ndarray:
         return context.get_numeric_parameter(self._knots_index).get_value().reshape(
@@ -134,9 +138,11 @@ class MlrPolicy(LeafSystem):
         policy = policy_at(self.knots(context), self.curvatures, kappa)
         return policy, yaw_rate(self.gait, policy, kappa)
 
+    def _calc_command(self, context, value):
+        value.set_value(self.command_policy(context, self.command_input.Eval(context)[0]))
+
     def CalcPolicy(self, context, output):
-        output.SetFromVector(self.command_policy(context, self.command_input.Eval(context)[0])[0])
+        output.SetFromVector(self._command_cache.Eval(context)[0])
 
     def CalcYawRate(self, context, output):
-        output.SetFromVector([self.command_policy(context,
-                                                  self.command_input.Eval(context)[0])[1]])
+        output.SetFromVector([self._command_cache.Eval(context)[1]])
