@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from drake_cpg.apps.walk import WalkScenario, run_walk
+from drake_cpg.apps.walk import MakeWalkingDiagram, WalkScenario, run_walk
 from drake_cpg.cli import main
 from drake_cpg.cpg.layer import LOAD_NETWORK, TURN_MOTOR, TURN_PREFIX
 from drake_cpg.cpg.persistence import load_network
@@ -47,6 +47,12 @@ def test_discrete_cpg_walks_exactly_as_the_continuous_one():
     for name in ("desired_state", "plant_state"):
         np.testing.assert_allclose(b.logs[name], a.logs[name], rtol=0, atol=1e-9)
     assert a.logs["desired_state"][:, :25].std(axis=0).max() > 0.05  # it walked
+
+
+def test_the_default_walk_has_no_continuous_state():
+    # The Simulator then integrates nothing: no integrator stages, no derivative callbacks.
+    built = MakeWalkingDiagram(WalkScenario())
+    assert built.diagram.CreateDefaultContext().num_continuous_states() == 0
 
 
 def test_same_walk_twice_is_identical():

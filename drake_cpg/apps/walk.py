@@ -93,7 +93,9 @@ class WalkScenario:
     simulation_duration: float = 20.0
     # Sampling period of the logs (s).
     log_period_s: float = LOG_PERIOD
-    # Integrates the o-neurons and the LLJ integral; max_step_size is capped at the plant step
+    # Integrates the continuous CPG layer's o-neurons (the discrete layer's walk has no
+    # continuous state unless sensor noise or delay keep the IMU integral continuous);
+    # max_step_size is capped at the plant step
     # (one integration step per plant step). Second-order Runge–Kutta keeps the fastest
     # harmonics on their limit cycles (explicit Euler inflates their radius at millisecond
     # steps).
