@@ -93,7 +93,9 @@ class WalkScenario:
     simulation_duration: float = 20.0
     # Sampling period of the logs (s).
     log_period_s: float = LOG_PERIOD
-    # Integrates the o-neurons and the LLJ integral; max_step_size is capped at the plant step
+    # Integrates the continuous CPG layer's o-neurons (the discrete layer's walk has no
+    # continuous state unless sensor noise or delay keep the IMU integral continuous);
+    # max_step_size is capped at the plant step
     # (one integration step per plant step). Second-order Runge–Kutta keeps the fastest
     # harmonics on their limit cycles (explicit Euler inflates their radius at millisecond
     # steps).
@@ -225,7 +227,9 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
     AddPathStrip(builder, path, min(reach, path_length(path)))
     extra = {"command": hldu.command_output, "path_errors": hldu.path_errors_output}
     balanced = scenario.feedback_pathways and scenario.balance.active()
-    attitude = (AddTorsoAttitude(builder, felt)
+    # The IMU's integral summed at the plant step, unless noise or a delay update the
+    # signals at those instants too: a sum there would read them before their update.
+    attitude = (AddTorsoAttitude(builder, felt, time_step=0.0 if noise else time_step)
                 if balanced or config.mode == "vision" else None)
     camera = vision = None
     if config.mode == "ground-truth":
