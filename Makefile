@@ -18,11 +18,14 @@ venv: $(STAMP)
 demo: venv
 	$(VENV)/bin/drake-cpg demo --out $(OUT)
 
+# One pytest worker per core; a module marked xdist_group runs on one worker.
+PYTEST := MPLBACKEND=Agg $(PY) -m pytest -q -n auto --dist loadgroup
+
 test: venv
-	MPLBACKEND=Agg $(PY) -m pytest -q -m "not slow"
+	$(PYTEST) -m "not slow"
 
 test-all: venv
-	MPLBACKEND=Agg $(PY) -m pytest -q
+	$(PYTEST)
 
 bench: venv
 	$(VENV)/bin/drake-cpg bench --out docs/benchmarks.md

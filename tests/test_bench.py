@@ -2,6 +2,8 @@
 
 import math
 
+import numpy as np
+
 from drake_cpg.bench.cpg import sections
 
 
@@ -13,6 +15,19 @@ def test_quick_sections_have_rows_and_figures():
     assert math.isnan(f["pcpg_periods_to_1pct_sine"])  # 4 periods are too few for PCPG
     assert targets.figures["sine_frequency_error"] < 1e-3
     assert "| sine |" in comparison.markdown()
+
+
+def test_the_learning_section_reads_each_learners_curve_at_its_rollouts():
+    """PG and CMA-ES side by side: each row is the trained MLR's objective after that many
+    rollouts (as read from the right iteration of its curve), which can only grow: the best
+    so far."""
+    from drake_cpg.bench.rollouts import learning_section
+
+    section = learning_section(quick=True)
+    assert [row[0] for row in section.rows[:2]] == ["2", "4"]
+    for learner in ("pg", "cmaes"):
+        after = [section.figures[f"{learner}_objective_after_{n}"] for n in (2, 4)]
+        assert np.isfinite(after).all() and after[1] >= after[0]
 
 
 def test_layer_cost_section_runs_every_kernel_and_entry_point():

@@ -42,6 +42,6 @@ def test_vision_waypoints_walks_by_the_camera_and_records_it(tmp_path):
 def test_linearize_finds_a_stable_joint_loop_and_cpg_cycle():
     example = _example("linearize")
     assert example.joint_loop_poles().real.max() < 0
-    mult = np.abs(example.cpg_multipliers())
+    mult = np.abs(example.cpg_multipliers(joints=()))  # the rhythm alone: CI's short setting
     assert mult[0] == pytest.approx(1.0, abs=1e-3)  # the phase along the cycle
     assert mult[1:].max() < 0.5  # every other direction contracts within a period

@@ -9,6 +9,10 @@ import pytest
 from drake_cpg.bench.report import EXPERIMENTS, make_report
 from drake_cpg.errors import InputError
 
+# One worker runs this module (make test: pytest-xdist --dist loadgroup), so its quick report
+# is made once.
+pytestmark = pytest.mark.xdist_group("report")
+
 
 @pytest.fixture(scope="module")
 def quick_report(tmp_path_factory):

@@ -76,6 +76,12 @@ def _fmt(periods: float | None, limit: float) -> str:
 
 
 def sections(quick: bool) -> list[Section]:
+    return [targets(quick), comparison(quick)]
+
+
+def comparison(quick: bool) -> Section:
+    """Two-stage learning against PCPG on the benchmark signals (quick: two signals, PCPG
+    stopped at 4 periods)."""
     max_periods = 4.0 if quick else 300.0
     rows, figures = [], {}
     sigs = benchmark_signals(duration=8.0 if quick else 20.0)
@@ -106,9 +112,9 @@ def sections(quick: bool) -> list[Section]:
              "Righetti & Ijspeert's settings (8 neurons, epsilon 0.9, eta 0.5, tau 2), initial "
              "frequencies seeded around the coarse rhythm; stopped at 1 % or "
              f"{max_periods:g} periods. Wall time: learning only.")
-    return [targets(quick), Section(
+    return Section(
         title="CPG learning: two-stage vs PCPG" + (" (quick)" if quick else ""),
         columns=["signal", "two-stage periods to 1 %", "two-stage wall (s)",
                  "two-stage error", "frequency error", "PCPG periods to 1 %",
                  "PCPG wall (s)", "PCPG error at stop", "period ratio"],
-        rows=rows, figures=figures, notes=notes)]
+        rows=rows, figures=figures, notes=notes)

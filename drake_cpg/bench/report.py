@@ -24,18 +24,20 @@ from pathlib import Path
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from drake_cpg.apps.teach import teach
+from drake_cpg.apps.teach import TeachConfig, teach
 from drake_cpg.apps.train import TrainConfig, train
 from drake_cpg.apps.walk import WalkScenario, run_walk
 from drake_cpg.apps.walk_metrics import plot_walk
 from drake_cpg.bench import machine_line
-from drake_cpg.bench.cpg import sections as cpg_sections
+from drake_cpg.bench.cpg import comparison as cpg_comparison
 from drake_cpg.bench.robust import robust_section
 from drake_cpg.cpg.analysis import analyze, part
+from drake_cpg.cpg.learning import TwoStageConfig
 from drake_cpg.cpg.oneuron import adaptive_frequency_rhs
 from drake_cpg.cpg.persistence import load_network
 from drake_cpg.cpg.plotting import learning_figure
 from drake_cpg.errors import InputError
+from drake_cpg.gait.params import GaitParams
 from drake_cpg.hldu.paths import PathSpec
 from drake_cpg.io import atomic_write
 from drake_cpg.sim.runtime import progress_bar
@@ -83,13 +85,18 @@ def frequency_learning(out: Path, quick: bool) -> str:
             + "\n".join(rows))
 
 
+# The quick report's teaching: a short teacher walk, few neurons (the CLI's test settings).
+QUICK_TEACH = TeachConfig(gait=GaitParams(num_steps=14), calibration_walk_s=2.0, max_periods=20,
+                          learning=TwoStageConfig(error_target=0.03, max_neurons=4))
+
+
 def teaching(out: Path, quick: bool) -> str:
     """The walking CPG taught from the teacher gait: teaching vs learned leg trajectories; and
     two-stage learning against PCPG on the benchmark signals."""
-    result = teach()
+    result = teach(QUICK_TEACH if quick else None)
     learning_figure(result.signal, result.learned, out / "teaching.png", list(LEGS))
     legs = ", ".join(f"{j} {result.errors[j]:.2%}" for j in LEGS)
-    comparison = cpg_sections(quick)[1]
+    comparison = cpg_comparison(quick)
     return ("The packaged CPG re-taught (`drake-cpg teach`) from the teacher gait: teaching "
             "trajectories of the left leg against the learned set running free (best shift), "
             f"and the basic frequency as stage 1 learnt it (relative RMS: {legs})."
@@ -99,8 +106,8 @@ def teaching(out: Path, quick: bool) -> str:
 
 def floquet(out: Path, quick: bool) -> str:
     """Floquet multipliers of the learned walking CPG (its rhythm with the left leg's
-    networks)."""
-    joints = LEGS[:1] if quick else LEGS[:3]
+    networks; quick: the rhythm alone)."""
+    joints = [] if quick else LEGS[:3]
     cycle = analyze(part(load_network(), joints))
     mult = cycle.multipliers
     fig, (ax,) = new_figure(1, size=(4.5, 4.5))
@@ -112,8 +119,9 @@ def floquet(out: Path, quick: bool) -> str:
     ax.set_ylabel("Im μ")
     ax.grid(alpha=0.3)
     save_figure(fig, out / "floquet.png")
-    return (f"The monodromy matrix of the walking CPG's cycle (rhythm network and "
-            f"{', '.join(joints)}; {len(mult)} states, period {cycle.period:.3f} s): the "
+    networks = "rhythm network" + (f" and {', '.join(joints)}" if joints else "")
+    return (f"The monodromy matrix of the walking CPG's cycle ({networks}; {len(mult)} states, "
+            f"period {cycle.period:.3f} s): the "
             f"trivial multiplier |μ| = {abs(mult[cycle.trivial_index]):.6f}, the largest other "
             f"{np.abs(cycle.nontrivial).max():.4f}: the cycle is "
             f"{'stable' if cycle.stable else 'not stable'}.\n\n![Floquet](floquet.png)")
@@ -181,7 +189,7 @@ def walks(out: Path, quick: bool) -> str:
     return ("Walks by NAO's own camera (HLDU vision mode), the default MLR; top-down torso paths "
             "against the commanded ones, desired and measured leg angles. Vision errors: the "
             "camera's estimates against the plant's ground truth (RMS over the frames that saw "
-            "the path).\n\n"
+            "the path from the walk's settling at 2 s on, as its other figures).\n\n"
             "| path | fell | speed (m/s) | lateral RMSE (m) | fitted R (m) | smoothness | "
             "payoff | vision: lateral error (m) | heading error (°) | frames lost | |\n"
             "|---|---|---|---|---|---|---|---|---|---|---|\n"

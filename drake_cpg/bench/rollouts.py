@@ -1,15 +1,28 @@
-"""Benchmark rows for learning: how the walk holds at larger plant steps, and how many walking
-rollouts a minute one or two worker processes run on reused diagrams."""
+"""Benchmark rows for learning: how the walk holds at larger plant steps, how many walking
+rollouts a minute one or two worker processes run on reused diagrams, what Ray costs per
+rollout over the local pool, and how PG and CMA-ES learn side by side."""
 
 import dataclasses
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
-from drake_cpg.apps.rollouts import Episode, WalkRunner, run_episodes
+from drake_cpg.apps.cluster import RayExecutor
+from drake_cpg.apps.rollouts import (
+    DEFAULT_TIMEOUT_S,
+    Episode,
+    LocalExecutor,
+    WalkRunner,
+    run_episodes,
+)
+from drake_cpg.apps.train import TrainConfig, Training, initial_mlr, load_checkpoint, train
 from drake_cpg.apps.walk import WalkScenario, run_walk
 from drake_cpg.bench import Section
+from drake_cpg.cpg.persistence import load_network
 from drake_cpg.hldu.paths import PathSpec
+from drake_cpg.mlr.mapping import GaitFigures
 from drake_cpg.mlr.policy import Policy
 from drake_cpg.mlr.system import default_knots
 from drake_cpg.nao.joints import MOTORS
@@ -93,9 +106,7 @@ def throughput_section(quick: bool) -> Section:
     scenario = WalkScenario(simulation_duration=duration)
     # Different policies, as a learner's iteration asks.
     runner = WalkRunner(scenario)
-    episodes = [Episode(default_knots(runner.gait, Policy(
-        step_amplitude=0.9 + 0.2 * k / max(count - 1, 1), frequency_scale=1.0 - 0.05 * (k % 2))),
-        PathSpec()) for k in range(count)]
+    episodes = _episodes(runner, count)
     resets = [runner.run(e)["reset_s"] for e in episodes[:3]]
     rates = {}
     for workers in (1, 2):
@@ -120,5 +131,104 @@ def throughput_section(quick: bool) -> Section:
     )
 
 
+def _episodes(runner: WalkRunner, count: int) -> list[Episode]:
+    """Walks of different policies on a straight path, as a learner's iteration asks them."""
+    return [Episode(default_knots(runner.gait, Policy(
+        step_amplitude=0.9 + 0.2 * k / max(count - 1, 1), frequency_scale=1.0 - 0.05 * (k % 2))),
+        PathSpec()) for k in range(count)]
+
+
+def ray_section(quick: bool) -> Section:
+    """The same rollouts on 2 local workers and on 2 actors of a local Ray instance, each
+    executor started and warmed by one batch first."""
+    duration = 1.0 if quick else 10.0
+    count = 2 if quick else 8
+    scenario = WalkScenario(simulation_duration=duration)
+    episodes = _episodes(WalkRunner(scenario), count)
+    per_rollout, started = {}, {}
+    for name, make in (("local pool", lambda: LocalExecutor(scenario, 2, DEFAULT_TIMEOUT_S)),
+                       ("Ray", lambda: RayExecutor(scenario, 2, DEFAULT_TIMEOUT_S))):
+        start = time.perf_counter()
+        executor = make()
+        try:
+            executor.run(episodes[:2])
+            started[name] = time.perf_counter() - start
+            start = time.perf_counter()
+            executor.run(episodes)
+            per_rollout[name] = (time.perf_counter() - start) / count
+        finally:
+            executor.close()
+    overhead = per_rollout["Ray"] - per_rollout["local pool"]
+    rows = [[name, f"{started[name]:.1f}", f"{per_rollout[name]:.2f}"] for name in per_rollout]
+    return Section(
+        title="Rollouts: Ray against the local pool",
+        columns=["executor (2 workers)", "start + first 2 rollouts (s)", "wall s per rollout"],
+        rows=rows,
+        figures={"ray_overhead_s_per_rollout": overhead,
+                 "local_s_per_rollout": per_rollout["local pool"],
+                 "ray_s_per_rollout": per_rollout["Ray"]},
+        notes=(f"{count} rollouts of {duration:g} s walks (different policies, straight path) "
+               "after one warm-up batch, on this machine's own Ray instance: Ray costs "
+               f"{overhead * 1e3:+.0f} ms per rollout over the local pool "
+               f"({overhead / per_rollout['local pool']:+.1%})."),
+    )
+
+
+LEARNING_MARKS = (100, 200, 300)
+
+
+def learning_section(quick: bool) -> Section:
+    """PG and CMA-ES from the default MLR with `drake-cpg train`'s defaults: the trained MLR's
+    objective (as training measures it: the best candidate per knot) after about 100, 200
+    and 300 rollouts, and the wall time per rollout on 2 workers."""
+    config = TrainConfig(iterations=13)
+    if quick:
+        config = TrainConfig(curvatures=[0.0], iterations=2, rollouts_per_iteration=2)
+        config.episode.simulation_duration = 1.0
+    gait = GaitFigures.of(load_network(config.episode.cpg_network))
+    runs = {}
+    for learner in ("pg", "cmaes"):
+        learner_config = dataclasses.replace(config, learner=learner)
+        with tempfile.TemporaryDirectory() as out:
+            summary = train(learner_config, out, workers=2, progress=False)
+            state = load_checkpoint(Path(out), learner_config, True)
+        training = Training(learner_config, initial_mlr(learner_config, gait), state)
+        per_iteration = len(training.records) // training.iteration
+        runs[learner] = (summary, training.best_so_far(), per_iteration)
+    total = len(runs["pg"][1]) * runs["pg"][2]
+    marks = sorted({min(total, max(per_iteration, round(m / per_iteration) * per_iteration))
+                    for m in ((2, 4) if quick else LEARNING_MARKS)})
+    rows, figures = [], {}
+    for n in marks:
+        row = [str(n)]
+        for learner, (_, curve, per_iteration) in runs.items():
+            value = curve[min(n // per_iteration, len(curve)) - 1]
+            row.append(f"{value:.3f}")
+            figures[f"{learner}_objective_after_{n}"] = value
+        rows.append(row)
+    for learner, (summary, _, _) in runs.items():
+        figures[f"{learner}_s_per_rollout"] = summary["wall_s"] / summary["rollouts"]
+    initial = runs["pg"][0]["payoff_initial"]
+    rows.append(["walked again after training (payoff)"] + [
+        f"{summary['payoff_final']:.3f}" for summary, _, _ in runs.values()])
+    rows.append(["wall s per rollout (2 workers; the walks before and after included)"] + [
+        f"{summary['wall_s'] / summary['rollouts']:.2f}" for summary, _, _ in runs.values()])
+    return Section(
+        title="Learning: policy gradient against CMA-ES",
+        columns=["rollouts", "PG: trained MLR's objective", "CMA-ES: trained MLR's objective"],
+        rows=rows, figures=figures,
+        notes=(f"From the default MLR (payoff {initial:.3f} as walked before training), "
+               f"`drake-cpg train` defaults: curvatures {config.curvatures} 1/m, "
+               f"{config.rollouts_per_iteration} candidates per knot and iteration, "
+               f"{config.episode.simulation_duration:g} s rollouts at a "
+               f"{config.episode.world.plant.time_step * 1e3:g} ms plant step, seed "
+               f"{config.seed}; rollouts: training's own, without the walks before and after. "
+               "The objective is the payoff less the velocity-limit penalty, "
+               "the mean over the curvatures of each knot's best candidate so far; the last "
+               "rows walk the final MLR once more on every curvature (docs/mlr.md)."),
+    )
+
+
 def sections(quick: bool) -> list[Section]:
-    return [plant_step_section(quick), throughput_section(quick)]
+    return [plant_step_section(quick), throughput_section(quick), ray_section(quick),
+            learning_section(quick)]
