@@ -37,8 +37,8 @@ def test_accelerometer_angles_invert_gravity_in_the_body():
         assert accelerometer_roll_pitch(f) == pytest.approx([roll, pitch], abs=1e-12)
 
 
-def test_roll_pitch_rates_follow_the_rotation():
-    """The Euler-angle rates against a finite difference of R(t) = R0 exp([ω]× t)."""
+def test_euler_rates_follow_the_rotation():
+    """The roll, pitch and yaw rates against a finite difference of R(t) = R0 exp([ω]× t)."""
     rng = np.random.default_rng(2)
     for _ in range(10):
         rpy = rng.uniform([-0.5, -0.6, -3], [0.5, 0.6, 3])
@@ -47,22 +47,9 @@ def test_roll_pitch_rates_follow_the_rotation():
         dt = 1e-6
         speed = np.linalg.norm(omega)
         R1 = R0 @ RotationMatrix(AngleAxis(speed * dt, omega / speed))
-        rates = (RollPitchYaw(R1).vector()[:2] - rpy[:2]) / dt
-        assert roll_pitch_rates(rpy[:2], omega) == pytest.approx(rates, abs=1e-4)
-
-
-def test_yaw_rate_follows_the_rotation():
-    """ψ' against a finite difference of R(t) = R0 exp([ω]× t)."""
-    rng = np.random.default_rng(3)
-    for _ in range(10):
-        rpy = rng.uniform([-0.5, -0.6, -3], [0.5, 0.6, 3])
-        omega = rng.uniform(-2, 2, 3)
-        R0 = RollPitchYaw(rpy).ToRotationMatrix()
-        dt = 1e-6
-        speed = np.linalg.norm(omega)
-        R1 = R0 @ RotationMatrix(AngleAxis(speed * dt, omega / speed))
-        rate = math.remainder(RollPitchYaw(R1).vector()[2] - rpy[2], 2 * math.pi) / dt
-        assert yaw_rate(rpy[:2], omega) == pytest.approx(rate, abs=1e-4)
+        rates = np.angle(np.exp(1j * (RollPitchYaw(R1).vector() - rpy))) / dt
+        assert roll_pitch_rates(rpy[:2], omega) == pytest.approx(rates[:2], abs=1e-4)
+        assert yaw_rate(rpy[:2], omega) == pytest.approx(rates[2], abs=1e-4)
 
 
 def test_the_filter_reaches_the_accelerometer_with_its_time_constant():

@@ -74,8 +74,10 @@ def cost_section(duration: float, repeats: int = 3) -> Section:
                f"diagram run {repeats} times in turn; medians, and the cost ratio is the median "
                "of the per-round ratios. The replays start from the walk's first state and "
                "replay its targets as the plant received them (recorded at every step, held). "
-               "The difference between the second and third rows is the CPG layer: "
-               f"{per_step[2] - per_step[1]:.0f} µs per step. The continuous layer gives the "
+               "The difference between the second and third rows is what the layers above the "
+               "LLJ add (the CPG layer, the HLDU, the MLR, the attitude filter and the balance "
+               f"reflexes, all Python): {per_step[2] - per_step[1]:.0f} µs per step. The "
+               "continuous layer gives the "
                "same walk (tests/test_apps_walk.py) for two Python calls per step instead of "
                "one."),
     )
@@ -266,7 +268,8 @@ def vision_section(duration: float) -> Section:
         notes=(f"{duration:g} s on an arc of 1 m, the default policy, one run each in turn. "
                f"The camera ({camera.width}×{camera.height}) renders at {camera.rate_hz:g} "
                f"frames per simulated second ({v['frames']} frames); estimates against the "
-               "plant's ground truth at the instants the images were taken (docs/hldu.md)."),
+               "plant's ground truth at the instants they describe, from the walk's settling "
+               "(2 s) on (docs/hldu.md)."),
     )
 
 

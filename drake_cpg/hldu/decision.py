@@ -15,15 +15,16 @@ gains 0 the command is the path's own curvature, as training needs it (drake_cpg
 Modes:
 - "ground-truth": the torso's pose from the plant (optionally with Gaussian noise, seeded,
   a function of the seed and the step only), the path's geometry from drake_cpg.hldu.paths.
-- "vision": the estimates of drake_cpg.hldu.vision.PathVision from NAO's own camera. When the
-  path leaves the view (path_lost), the HLDU searches: it turns at ±search_curvature towards
-  the side where it last saw the path, and says so on path_errors; it commands no NaN.
+- "vision": the estimates of drake_cpg.hldu.vision.PathVision from NAO's own camera and its
+  memory of the path. When the vision has lost the path (path_lost: no frame of its memory,
+  the last 3 s, showed it), the HLDU searches: it turns at ±search_curvature towards the side
+  where it last saw the path, and says so on path_errors; it commands no NaN.
 
 | port | size | unit | meaning |
 |---|---:|---|---|
 | nao_state (input, ground-truth) | plant's | m, quaternion | the plant's state |
 | path_estimate (input, vision) | 3 | m, rad, 1/m | e_y, e_ψ, κ_ahead as seen |
-| path_lost (input, vision) | 1 | 0/1 | no path in the last frame |
+| path_lost (input, vision) | 1 | 0/1 | no path in the vision's memory |
 | command (output) | 2 | 1/m, m/s | κ_cmd, the path's commanded speed |
 | path_errors (output) | 3 | m, rad, 0/1 | e_y, e_ψ as the HLDU perceives them, lost |
 """
