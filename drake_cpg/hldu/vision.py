@@ -330,7 +330,6 @@ class PathVision(LeafSystem):
             raise InputError(f"the camera period ({camera.period_s} s) must be a whole number "
                              f"of vision ticks ({tick_s} s)")
         self._ticks_per_frame = round(ratio)
-        self._period = camera.period_s
         self._info = camera.camera_info()
         self._kinematics = HeadCameraKinematics(camera.camera)
         self._slots = round(config.memory_s / camera.period_s) + 1  # the memory's frames
