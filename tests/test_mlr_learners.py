@@ -59,6 +59,20 @@ def test_learners_climb_a_noisy_concave_payoff(name):
 
 
 @pytest.mark.parametrize("name", NAMES)
+def test_a_one_entry_search_climbs_too(name):
+    """A knot may learn a single entry (κ = 0 never learns turn): pycma failed in its first
+    tell() on one dimension."""
+    x0, lower, upper, z_star = _problem(1, seed=3)
+    learner = make_learner(name, x0, lower, upper, seed=0, options={"rollouts": 6})
+    _run(learner, 12, lambda c: _concave(c, lower, upper, z_star))
+    assert learner.ask().shape == (6, 1)
+    f0 = _concave(x0, lower, upper, z_star)
+    assert _concave(learner.mean, lower, upper, z_star) > 0.1 * f0
+    resumed = from_state(json.loads(json.dumps(learner.to_state())))
+    assert np.array_equal(resumed.ask(), learner.ask())
+
+
+@pytest.mark.parametrize("name", NAMES)
 def test_same_seed_same_candidates_other_seed_others(name):
     x0, lower, upper, z_star = _problem(5)
 

@@ -377,10 +377,13 @@ class Cmaes(Learner):
 
     def _start(self, z0):
         self._numpy_state = np.random.RandomState(self._seed).get_state()
+        # pycma needs two dimensions (one fails inside its tell()): a one-entry search gets a
+        # second, inert one, which never leaves the learner.
+        z = np.append(z0, 0.5) if z0.size == 1 else z0
         with self._own_numpy_random():
             # seed NaN: pycma leaves the (swapped-in) global state as it is.
             self._es = cma.CMAEvolutionStrategy(
-                z0.tolist(), self.options.sigma0,
+                z.tolist(), self.options.sigma0,
                 {"seed": math.nan, "bounds": [0.0, 1.0], "verbose": -9,
                  "popsize": self.options.rollouts})
         self._asked = None
@@ -398,14 +401,15 @@ class Cmaes(Learner):
     def _propose(self):
         with self._own_numpy_random():
             self._asked = self._es.ask()
-        return np.array(self._asked)
+        return np.array(self._asked)[:, :self.n]
 
     def _update(self, payoffs):
         with self._own_numpy_random():
             self._es.tell(self._asked, (-payoffs).tolist())
 
     def _mean_z(self):
-        return np.asarray(self._es.result.xfavorite, dtype=float)  # draws no random numbers
+        # draws no random numbers
+        return np.asarray(self._es.result.xfavorite, dtype=float)[:self.n]
 
 
 LEARNERS: dict[str, type[Learner]] = {"pg": PolicyGradient, "cmaes": Cmaes}
