@@ -346,6 +346,24 @@ def test_path_vision_sees_then_loses_and_holds(frames):
     assert np.isfinite(held).all() and held == pytest.approx(estimate)
 
 
+def test_a_camera_rate_off_the_sensor_cycle_gets_ticks_that_divide_its_period(frames):
+    """A 30 Hz camera (33.3 ms, no whole number of 10 ms ticks) must still see each frame."""
+    camera = CameraConfig(rate_hz=30.0)
+    state = np.concatenate([frames["q"], np.zeros(len(MOTORS))])
+    vision = PathVision(camera, VisionConfig(memory_points=10_000))
+    context = vision.CreateDefaultContext()
+    _fix_image(vision.color_image_input, context, frames["seen"])
+    vision.estimated_state_input.FixValue(context, state)
+    vision.torso_attitude_input.FixValue(context, np.zeros(2))
+    vision.torso_yaw_input.FixValue(context, [0.0])
+    vision.foot_forces_input.FixValue(context, [25.0, 25.0])
+    Simulator(vision, context).AdvanceTo(0.04)  # the frame of 0 s, processed at 1/30 s
+    estimate, lost = _outputs(vision, context)
+    expected = estimate_path(frames["seen"], frames["X_GC"], camera.camera_info(),
+                             VisionConfig())
+    assert lost == 0.0 and estimate == pytest.approx(expected.vector(), abs=1e-12)
+
+
 def test_no_strip_in_view_is_lost(frames):
     fix = estimate_path(frames["empty"], frames["X_GC"], CAMERA.camera_info(), VisionConfig())
     assert fix.lost and fix.pixels == 0 and np.isfinite(fix.vector()).all()

@@ -59,15 +59,16 @@ def summarise_walk(logs: RunLogs, path: PathSpec, duration: float, wall: float,
 def vision_summary(logs: RunLogs, path: PathSpec, period_s: float, frames: int,
                    render_s: float, processing_s: float, from_s: float = 0.0) -> dict:
     """How well the camera saw the path: its estimates against the plant's ground truth at
-    the instants they describe (the estimate held from the update at k·P describes the robot
-    at k·P, drake_cpg.hldu.vision.PathVision), over the frames from `from_s` on that saw the
+    the instants they describe (the estimate of the update at k·P describes the robot at k·P,
+    drake_cpg.hldu.vision.PathVision; a log at k·P holds the value from before that update,
+    the next one the value it set), over the frames from `from_s` on that saw the
     path (the walk scores them from its settling time, as its other figures); the frames lost
     (path_lost) over the whole run; the wall time per frame of rendering and processing."""
     t, state = logs.t, logs["plant_state"]
     pose = torso_pose(state)
     s = progress(path, pose[:, :2])
     k = np.arange(2, int(t[-1] / period_s))
-    held = np.minimum(np.searchsorted(t, (k + 0.5) * period_s), len(t) - 1)
+    held = np.minimum(np.searchsorted(t, k * period_s + 1e-9), len(t) - 1)
     taken = np.minimum(np.searchsorted(t, k * period_s - 1e-9), len(t) - 1)
     saw = logs["vision_lost"][held, 0] < 0.5
     seen = saw & (k * period_s >= from_s - 1e-9)

@@ -195,7 +195,8 @@ def learning_section(quick: bool) -> Section:
         training = Training(learner_config, initial_mlr(learner_config, gait), state)
         per_iteration = len(training.records) // training.iteration
         runs[learner] = (summary, training.best_so_far(), per_iteration)
-    total = len(runs["pg"][1]) * runs["pg"][2]
+    per_iteration = runs["pg"][2]  # the same for both: K candidates on each curvature
+    total = len(runs["pg"][1]) * per_iteration
     marks = sorted({min(total, max(per_iteration, round(m / per_iteration) * per_iteration))
                     for m in ((2, 4) if quick else LEARNING_MARKS)})
     rows, figures = [], {}

@@ -304,8 +304,8 @@ def estimate_path(rgba: np.ndarray, X_GC: RigidTransform, info: CameraInfo,
 
 class PathVision(LeafSystem):
     """The HLDU's eyes: the path estimate from the camera's frames and the robot's memory of
-    them (module docstring, ports in its table), updated every `tick_s` (NAO's 100 Hz sensor
-    cycle; the camera period is a whole number of ticks).
+    them (module docstring, ports in its table), updated every tick: `tick_s` (NAO's 100 Hz
+    sensor cycle), or the longest shorter step that divides the camera period.
 
     Every tick moves G in O by odometry. At a camera tick k·P the sampled image is the one
     captured at (k − 1)·P: its centre points, placed in O with the camera pose and the G stored
@@ -324,12 +324,10 @@ class PathVision(LeafSystem):
         camera.validate()
         self._config = config = config or VisionConfig()
         config.validate()
-        self._tick = require_finite("vision tick_s", tick_s, positive=True, hi=0.1)
-        ratio = camera.period_s / self._tick
-        if abs(ratio - round(ratio)) > 1e-9 or ratio < 1:
-            raise InputError(f"the camera period ({camera.period_s} s) must be a whole number "
-                             f"of vision ticks ({tick_s} s)")
-        self._ticks_per_frame = round(ratio)
+        tick_s = require_finite("vision tick_s", tick_s, positive=True, hi=0.1)
+        # The longest tick up to tick_s that divides the camera period (a 30 Hz camera: 8.3 ms).
+        self._ticks_per_frame = max(1, math.ceil(camera.period_s / tick_s - 1e-9))
+        self._tick = camera.period_s / self._ticks_per_frame
         self._info = camera.camera_info()
         self._kinematics = HeadCameraKinematics(camera.camera)
         self._slots = round(config.memory_s / camera.period_s) + 1  # the memory's frames
