@@ -191,10 +191,12 @@ def test_cpg_walk_against_its_teacher():
 
 @pytest.mark.slow
 def test_feedback_pathways_keep_the_walk_up():
-    # Open loop the CPG walk falls within 8 s on flat ground; closed loop it walks, and
-    # survives a forward push of 1 N·s (0.1 s at t = 3 s).
-    assert run_walk(WalkScenario(simulation_duration=8.0, feedback_pathways=False)
-                    ).summary["fell"]
+    # Open loop the CPG walk falls within 8 s down a 2° slope; closed loop it walks down it,
+    # and survives a forward push of 1 N·s (0.1 s at t = 3 s).
+    for feedback in (False, True):
+        downhill = WalkScenario(simulation_duration=8.0, feedback_pathways=feedback)
+        downhill.world.slope_deg = -2.0
+        assert run_walk(downhill).summary["fell"] != feedback
     pushed = WalkScenario(simulation_duration=8.0)
     pushed.push.impulse_Ns, pushed.push.start_s = 1.0, 3.0
     assert not run_walk(pushed).summary["fell"]

@@ -10,7 +10,8 @@
 | joint_encoders / y0                  | 50   | rad, rad/s | motor angles then rates, MOTORS     |
 
 A foot's centre of pressure is 0 while it carries less than UNLOADED_N.
-The FSR readings are the contact forces of the four sole spheres placed at the FSR positions;
+Each FSR reads the contact forces of its sphere and of the foot plate's corner nearest it (the
+FSRs carry the plate; a corner touches only when the foot tips beyond the FSRs: nao.urdf);
 the centre of pressure is the force-weighted mean of the FSR positions, as NAO computes it.
 """
 
@@ -80,10 +81,11 @@ class FootPressureSensor(LeafSystem):
         for body in (nao.plant.GetBodyByName(b, nao.model) for b in FEET):
             for gid in nao.plant.GetCollisionGeometriesForBody(body):
                 name = inspector.GetName(gid).split("::")[-1].removesuffix("_collision")
-                if name in FSRS:
-                    self._slot[gid] = FSRS.index(name)
-        if len(self._slot) != len(FSRS):
-            raise ValueError(f"found {len(self._slot)} FSR spheres in the model, expected 8")
+                if name.removesuffix("_rim") in FSRS:
+                    self._slot[gid] = FSRS.index(name.removesuffix("_rim"))
+        if len(self._slot) != 2 * len(FSRS):
+            raise ValueError(f"found {len(self._slot)} FSR and rim spheres in the model, "
+                             f"expected {2 * len(FSRS)}")
         self._positions = fsr_positions().tolist()
         self.contact_results_input = self.DeclareAbstractInputPort(
             "contact_results", nao.plant.get_contact_results_output_port().Allocate())

@@ -5,8 +5,9 @@ that the committed URDF is what this module writes.
 
 Modelling choices (see docs/nao-model.md):
 - links, joints, limits, masses and inertias are the facts table's, untouched;
-- visual geometry is primitive (boxes, capsules, spheres); collision geometry is four spheres of
-  radius FSR_SPHERE_RADIUS under each sole at the FSR positions (their contact forces are the
+- visual geometry is primitive (boxes, capsules, spheres); collision geometry is, under each
+  sole, four spheres of radius SOLE_SPHERE_RADIUS at the FSR positions and four at the corners
+  of the foot plate (SOLE, 160 × 88 mm), RIM_GAP higher (their contact forces make the
   foot-pressure readings), plus a torso box and a head sphere so falls look like falls;
 - one actuator per motor, effort limit from the facts; RHipYawPitch carries a URDF <mimic> of
   LHipYawPitch, which Drake turns into a coupler constraint on SAP plants;
@@ -25,7 +26,11 @@ from xml.sax.saxutils import quoteattr
 from drake_cpg.io import atomic_write
 from drake_cpg.nao.joints import COUPLED_JOINT, COUPLED_TO, FSRS, facts, model_path
 
-FSR_SPHERE_RADIUS = 0.005  # m
+SOLE_SPHERE_RADIUS = 0.005  # m
+# Height of the foot plate's rim above the FSRs' contact plane (m): a flat foot stands on its
+# FSRs, and one tipped over its FSRs' front or rear edge by more than ≈ 2° (over a side: 6°)
+# lands on its plate's corners.
+RIM_GAP = 0.001
 # Rotor inertia of a NAO joint motor, kg·m², referred to the motor shaft. With the facts' gear
 # reductions it reflects 4.9e-3 kg·m² at the 201:1 leg joints (the figure that drake-notes found
 # to stabilise explicit torque control) and 2.1e-3 at the 131:1 ones.
@@ -49,6 +54,8 @@ class Shape:
 
 
 _ALONG_X = (0.0, math.pi / 2, 0.0)
+# The foot plate in the ankle frame; the left foot's, mirrored for the right (symmetric in y).
+SOLE = Shape("box", (0.16, 0.088, 0.012), (0.02, 0.0, -0.037))
 
 
 def _mirror(shapes: list[Shape]) -> list[Shape]:
@@ -62,8 +69,7 @@ _LEFT_VISUALS: dict[str, list[Shape]] = {
     "Tibia": [Shape("capsule", (0.026, 0.065), (0.0, 0.0, -0.052)),
               Shape("sphere", (0.02,), color=GREY)],
     "AnklePitch": [Shape("sphere", (0.019,), color=GREY)],
-    "_ankle": [Shape("box", (0.055, 0.05, 0.03), (0.005, 0.0, -0.022)),
-               Shape("box", (0.16, 0.088, 0.012), (0.02, 0.0, -0.037))],
+    "_ankle": [Shape("box", (0.055, 0.05, 0.03), (0.005, 0.0, -0.022)), SOLE],
     "Shoulder": [Shape("sphere", (0.022,), color=GREY)],
     "Bicep": [Shape("capsule", (0.024, 0.07), (0.055, 0.0, 0.0), _ALONG_X)],
     "Elbow": [Shape("sphere", (0.019,), color=GREY)],
@@ -97,13 +103,22 @@ def _collisions() -> dict[str, list[tuple[str, Shape]]]:
         "torso": [("torso_collision", Shape("box", (0.075, 0.12, 0.17), (-0.008, 0.0, 0.035)))],
         "Head": [("head_collision", Shape("sphere", (0.06,), (-0.004, 0.0, 0.055)))],
     }
+    # A foot tipped beyond its FSRs' rectangle (100 × 50 mm) rests on its plate's corners:
+    # without them a 1 N·s forward push left the walk spinning on one FSR sphere, and it fell
+    # (docs/nao-model.md). A rim 0.5 mm high or flush slowed the teacher's open-loop replay
+    # (0.12 m/s at 0.5 mm). Each sphere touches its plane from above.
+    (length, width, _), (cx, cy, _) = SOLE.dims, SOLE.xyz
     frames = {f["name"]: f for f in facts()["frames"]}
+    r = SOLE_SPHERE_RADIUS
     for fsr in FSRS:
         f = frames[f"{fsr}_frame"]
         x, y, z = f["xyz_m"]
-        # The sphere touches the sole plane from above, so contact is at the FSR point.
-        shape = Shape("sphere", (FSR_SPHERE_RADIUS,), (x, y, z + FSR_SPHERE_RADIUS))
-        out.setdefault(f["parent"], []).append((f"{fsr}_collision", shape))
+        front, left = fsr.endswith(("FL", "FR")), fsr.endswith(("FL", "RL"))
+        corner = (cx + (1 if front else -1) * (length / 2 - r),
+                  cy + (1 if left else -1) * (width / 2 - r), z + r + RIM_GAP)
+        out.setdefault(f["parent"], []).extend([
+            (f"{fsr}_collision", Shape("sphere", (r,), (x, y, z + r))),
+            (f"{fsr}_rim_collision", Shape("sphere", (r,), corner))])
     return out
 
 

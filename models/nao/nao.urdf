@@ -134,16 +134,32 @@
       <origin xyz="0.07025 0.0299 -0.04011" rpy="0 0 0"/>
       <geometry><sphere radius="0.005"/></geometry>
     </collision>
+    <collision name="LFsrFL_rim_collision">
+      <origin xyz="0.095 0.039 -0.03911" rpy="0 0 0"/>
+      <geometry><sphere radius="0.005"/></geometry>
+    </collision>
     <collision name="LFsrFR_collision">
       <origin xyz="0.07025 -0.0231 -0.04011" rpy="0 0 0"/>
+      <geometry><sphere radius="0.005"/></geometry>
+    </collision>
+    <collision name="LFsrFR_rim_collision">
+      <origin xyz="0.095 -0.039 -0.03911" rpy="0 0 0"/>
       <geometry><sphere radius="0.005"/></geometry>
     </collision>
     <collision name="LFsrRL_collision">
       <origin xyz="-0.03025 0.0299 -0.04011" rpy="0 0 0"/>
       <geometry><sphere radius="0.005"/></geometry>
     </collision>
+    <collision name="LFsrRL_rim_collision">
+      <origin xyz="-0.055 0.039 -0.03911" rpy="0 0 0"/>
+      <geometry><sphere radius="0.005"/></geometry>
+    </collision>
     <collision name="LFsrRR_collision">
       <origin xyz="-0.02965 -0.0191 -0.04011" rpy="0 0 0"/>
+      <geometry><sphere radius="0.005"/></geometry>
+    </collision>
+    <collision name="LFsrRR_rim_collision">
+      <origin xyz="-0.055 -0.039 -0.03911" rpy="0 0 0"/>
       <geometry><sphere radius="0.005"/></geometry>
     </collision>
   </link>
@@ -232,16 +248,32 @@
       <origin xyz="0.07025 0.0231 -0.04011" rpy="0 0 0"/>
       <geometry><sphere radius="0.005"/></geometry>
     </collision>
+    <collision name="RFsrFL_rim_collision">
+      <origin xyz="0.095 0.039 -0.03911" rpy="0 0 0"/>
+      <geometry><sphere radius="0.005"/></geometry>
+    </collision>
     <collision name="RFsrFR_collision">
       <origin xyz="0.07025 -0.0299 -0.04011" rpy="0 0 0"/>
+      <geometry><sphere radius="0.005"/></geometry>
+    </collision>
+    <collision name="RFsrFR_rim_collision">
+      <origin xyz="0.095 -0.039 -0.03911" rpy="0 0 0"/>
       <geometry><sphere radius="0.005"/></geometry>
     </collision>
     <collision name="RFsrRL_collision">
       <origin xyz="-0.03025 0.0191 -0.04011" rpy="0 0 0"/>
       <geometry><sphere radius="0.005"/></geometry>
     </collision>
+    <collision name="RFsrRL_rim_collision">
+      <origin xyz="-0.055 0.039 -0.03911" rpy="0 0 0"/>
+      <geometry><sphere radius="0.005"/></geometry>
+    </collision>
     <collision name="RFsrRR_collision">
       <origin xyz="-0.02965 -0.0299 -0.04011" rpy="0 0 0"/>
+      <geometry><sphere radius="0.005"/></geometry>
+    </collision>
+    <collision name="RFsrRR_rim_collision">
+      <origin xyz="-0.055 -0.039 -0.03911" rpy="0 0 0"/>
       <geometry><sphere radius="0.005"/></geometry>
     </collision>
   </link>
