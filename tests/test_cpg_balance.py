@@ -63,7 +63,8 @@ def _pitch_from_gravity_deg(plant_state, slope_deg):
 
 
 @pytest.mark.parametrize("slope_deg, config, share", [
-    (-5.0, BalanceConfig(), 1.0),  # downhill: the whole tilt
+    (-5.0, BalanceConfig(slope_gain=1.0), 1.0),  # downhill: the whole tilt
+    (-5.0, BalanceConfig(), 0.8),  # by default, most of it
     (5.0, BalanceConfig(uphill_gain=1.0), 1.0),
     (5.0, BalanceConfig(), 0.5),  # uphill by default: half, leaning into the slope
 ])
@@ -109,6 +110,27 @@ def test_the_cop_reflex_answers_departures_from_the_foot_s_mean():
     np.testing.assert_array_equal(out[1], [0.0, 0.0])
 
 
+def test_the_sway_reflex_levels_the_lifted_foot_only():
+    """The torso tipped forward and left of its mean (a push): the lifted right foot turns
+    back by k_l · the departure on both axes (toes up, rolled right) so it lands flat; the left
+    foot carrying the weight gets nothing, and in an even double support neither does. The
+    mean ā follows the attitude at h/τ_a."""
+    config = BalanceConfig(slope_gain=0.0, uphill_gain=0.0, swing_level_gain=1.5)
+    x = np.zeros(STATE_SIZE)
+    x[6] = 10.0
+    x[7:9] = [0.01, 0.02]  # ā: roll, pitch
+    tipped = np.array([0.05, 0.12])
+    loaded = np.full(4, 12.0)
+    state, out = balance_step(x, tipped, np.zeros(len(MOTORS)), _feet(loaded, np.zeros(4)),
+                              config, 0.01)
+    np.testing.assert_array_equal(out[0], [0.0, 0.0])
+    np.testing.assert_allclose(out[1], [-1.5 * 0.10, -1.5 * 0.04])  # (pitch, roll)
+    np.testing.assert_allclose(state[7:9], x[7:9] + 0.01 / 2.01 * (tipped - x[7:9]))
+    _, even = balance_step(x, tipped, np.zeros(len(MOTORS)), _feet(loaded, loaded), config,
+                           0.01)
+    np.testing.assert_array_equal(even, np.zeros((2, 2)))
+
+
 def test_corrections_are_clipped_and_estimates_hold_without_weight():
     config = BalanceConfig(limit_rad=0.1)
     x = np.zeros(STATE_SIZE)
@@ -129,7 +151,7 @@ def test_the_autodiff_copy_linearises_to_the_float_system():
     for port, value in zip((system.torso_attitude_input, system.joint_state_input,
                             system.fsr_forces_input), inputs, strict=True):
         port.FixValue(context, value)
-    x0 = np.concatenate([[0.01, 0.03], fsr_positions()[[0, 4]].ravel(), [0.3],
+    x0 = np.concatenate([[0.01, 0.03], fsr_positions()[[0, 4]].ravel(), [0.3], [0.0, 0.04],
                          np.zeros(2 * len(MOTORS))])
     context.SetDiscreteState(x0)
 

@@ -1,13 +1,15 @@
-"""Balance reflexes of the CPG layer: the ground's tilt from the IMU and the legs, and the centre
-of pressure under each foot, corrected at the ankles.
+"""Balance reflexes of the CPG layer: the ground's tilt from the IMU and the legs, the centre
+of pressure under each foot and the torso's sway, corrected at the ankles.
 
-The CPG's patterns were taught on level ground with the body over the feet; two pathways keep
+The CPG's patterns were taught on level ground with the body over the feet; three pathways keep
 them so, each switched off by a zero gain (BalanceConfig):
 
     slope → ankles:  s_m = attitude − Σ_f w_f κ_f,   ŝ' = (s_m − ŝ) / τ_s,
                      Δ ankle pitch = k_s± ŝ_pitch,  Δ ankle roll = k_s ŝ_roll   (both feet)
     CoP → ankle:     c̄_f' = (c_f − c̄_f) / τ_c,   e_f = c_f − c̄_f,
                      Δ ankle pitch_f = k_cx e_f,x,  Δ ankle roll_f = −k_cy e_f,y   (loaded feet)
+    sway → swing foot: ā' = (attitude − ā) / τ_a,   u_f = max(0, 1 − 2 w_f),
+                     Δ ankle (roll, pitch)_f = −k_l u_f (attitude − ā)   (lifted feet)
 
 Torso attitude (roll, pitch: TorsoAttitude, the IMU's complementary filter) is relative to
 gravity; κ_f = −(hip + knee + ankle pitch, hip + ankle roll of leg f) is the torso's
@@ -26,13 +28,21 @@ J. Neurophysiology 55(6), 1986, doi:10.1152/jn.1986.55.6.1369). Its reference c�
 foot's own slow mean, so the reflex answers departures from the gait's usual rolling of the
 foot, not the rolling itself.
 
+A push tips the torso, and the swing leg with it: the foot then landed on one corner, toes or
+heel first, and the robot spun about that point (a point contact holds no torque about the
+vertical) and fell. The sway reflex turns a lifted foot back by the torso's departure from its
+slow mean ā, so it lands flat; u_f, from the weight share w_f (here over all the load), is 1
+for a foot in the air and 0 from an even share on, so a foot in double support is left to the
+other reflexes (a share-proportional u_f made NAO fall at the start of the +6° and −5° slopes).
+
 Both run at NAO's sensor rate; the corrections are held between updates (their rates are
 reported as 0) and clipped to ±limit_rad. Over its first τ_c with weight on the feet, c̄ is
 the running mean of c (c̄ ← c̄ + h/(t + h) (c − c̄), t the time loaded): the reflex starts
-from where the feet are loaded, not with a kick. ŝ keeps its τ_s from the start: the slope
-reflex turns the ankles, and the feet must stay flat while it does (a running-mean start,
-τ ≈ t, tipped a standing NAO over its heels: the tilt it then measured was its own). No
-weight on the feet (< MIN_LOAD_N in total): the estimates hold.
+from where the feet are loaded, not with a kick; so does ā over its first τ_a. ŝ keeps its
+τ_s from the start: the slope reflex turns the ankles, and the feet must stay flat while it
+does (a running-mean start, τ ≈ t, tipped a standing NAO over its heels: the tilt it then
+measured was its own). No
+weight on the feet (< MIN_LOAD_N in total): the estimates hold, and the sway reflex rests.
 """
 
 # No `from __future__ import annotations`: BalanceConfig is loaded by yaml_load_typed.
@@ -54,7 +64,9 @@ from drake_cpg.nao.sensors import UNLOADED_N, fsr_positions
 class BalanceConfig:
     """Gains and time constants of the balance reflexes (module docstring)."""
 
-    slope_gain: float = 1.0  # k_s: 1 turns the ankles by the whole tilt
+    # k_s: 1 turns the ankles by the whole tilt. Down −6° (20 s walks) NAO fell at 1.5 s with
+    # 1, not with 0.8; without the sway reflex −5° fell after 12 s at 1, after 17 s at 0.9.
+    slope_gain: float = 0.8
     # k_s on a toes-up tilt (walking uphill): there the body must lean into the slope.
     uphill_gain: float = 0.5
     slope_time_constant_s: float = 0.25  # τ_s, s
@@ -63,6 +75,11 @@ class BalanceConfig:
     cop_time_constant_s: float = 2.0  # τ_c of the reference
     # A foot is flat when each of its FSRs carries at least this fraction of the foot's mean.
     flat_fraction: float = 0.1
+    # k_l: 1 turns a lifted foot by the whole departure of the torso's attitude from its
+    # reference. At 1.5 the walk took 2 N·s pushes forward and 5 mm rough ground (20 s, three
+    # seeds), at 1 it did not, and at 2 it fell on the rough ground.
+    swing_level_gain: float = 1.5
+    attitude_time_constant_s: float = 2.0  # τ_a of that reference (at 1 s: 5 mm ground fell)
     limit_rad: float = 0.2  # each correction at most, rad (≈ 11°)
 
     def validate(self) -> None:
@@ -74,10 +91,13 @@ class BalanceConfig:
             require_finite(f"balance {name}", getattr(self, name), lo=0.01, hi=100.0)
         require_finite("balance limit_rad", self.limit_rad, positive=True, hi=0.5)
         require_finite("balance flat_fraction", self.flat_fraction, nonnegative=True, hi=1.0)
+        require_finite("balance swing_level_gain", self.swing_level_gain, lo=-5.0, hi=5.0)
+        require_finite("balance attitude_time_constant_s", self.attitude_time_constant_s,
+                       lo=0.01, hi=100.0)
 
     def active(self) -> bool:
         return bool(self.slope_gain or self.uphill_gain or self.cop_pitch_gain
-                    or self.cop_roll_gain)
+                    or self.cop_roll_gain or self.swing_level_gain)
 
 
 def _motor(name: str) -> int:
@@ -87,7 +107,7 @@ def _motor(name: str) -> int:
 LEGS = tuple({joint: _motor(side + joint) for joint in
               ("HipPitch", "KneePitch", "AnklePitch", "HipRoll", "AnkleRoll")}
              for side in "LR")
-STATE_SIZE = 2 + 4 + 1  # ŝ (roll, pitch), c̄ (left x, y, right x, y), time loaded (s)
+STATE_SIZE = 2 + 4 + 1 + 2  # ŝ (roll, pitch), c̄ (left x, y, right x, y), time loaded (s), ā
 
 
 def leg_attitude(q) -> np.ndarray:
@@ -103,7 +123,7 @@ def _clip(v, limit):
 
 
 def balance_step(x, attitude, q, fsr, config: BalanceConfig, h: float, positions=None):
-    """One update of period h (s): the next state [ŝ (2), c̄ (4), time loaded] and the
+    """One update of period h (s): the next state [ŝ (2), c̄ (4), time loaded, ā (2)] and the
     corrections of the
     ankle (pitch, roll) of each leg (2, 2), rad, from the state x, the torso attitude
     (roll, pitch, rad), the motor angles q (25, rad) and the FSR forces (8, N)."""
@@ -124,12 +144,20 @@ def balance_step(x, attitude, q, fsr, config: BalanceConfig, h: float, positions
             measured = np.asarray(attitude) - (loads[0] * flat[0] * legs[0]
                                                + loads[1] * flat[1] * legs[1]) / on_flat
             x_next[:2] = x[:2] + h / config.slope_time_constant_s * (measured - x[:2])
+    a_c = h / (min(config.cop_time_constant_s, x[6]) + h)  # a running mean at first, too
+    a_a = h / (min(config.attitude_time_constant_s, x[6]) + h)
+    deviation = np.asarray(attitude) - x[7:9]
+    if total >= MIN_LOAD_N:
+        x_next[7:9] = x[7:9] + a_a * deviation
     out = np.empty((2, 2), dtype=x_next.dtype)
     roll_s = config.slope_gain * x_next[0]
     pitch_s = (config.slope_gain if x_next[1] >= 0 else config.uphill_gain) * x_next[1]
-    a_c = h / (min(config.cop_time_constant_s, x[6]) + h)  # a running mean at first, too
     for side in range(2):
         pitch, roll = pitch_s, roll_s
+        if total >= MIN_LOAD_N and config.swing_level_gain:
+            swing = config.swing_level_gain * max(0.0, 1.0 - 2.0 * loads[side] / total)
+            roll = roll - swing * deviation[0]
+            pitch = pitch - swing * deviation[1]
         if loads[side] > UNLOADED_N:
             cop = f[side] @ positions[4 * side:4 * side + 4] / loads[side]
             mean = x[2 + 2 * side:4 + 2 * side]
@@ -153,7 +181,7 @@ def BalanceReflexes_(T):
         Output correction (50): what to add to the CPG's desired state: the ankle pitch and
                roll corrections (rad) in their motors' slots, 0 elsewhere and for the rates.
         State  [ŝ roll, ŝ pitch (rad), c̄ (4, m: left x, y, right x, y, sole frames),
-               time loaded (s), correction (50)].
+               time loaded (s), ā roll, ā pitch (rad), correction (50)].
         """
 
         def _construct(self, config: BalanceConfig | None = None, period: float = 0.01,
