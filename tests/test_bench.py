@@ -36,7 +36,7 @@ def test_layer_cost_section_runs_every_kernel_and_entry_point():
     from drake_cpg.bench.walk import layer_cost_section
 
     section = layer_cost_section(quick=True)
-    assert len(section.rows) == 6 and all(float(row[1]) > 0 for row in section.rows)
+    assert len(section.rows) == 8 and all(float(row[1]) > 0 for row in section.rows)
 
 
 def test_a_partial_bench_keeps_the_sections_it_did_not_measure():

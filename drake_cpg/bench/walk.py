@@ -106,6 +106,7 @@ def layer_cost_section(quick: bool) -> Section:
     from drake_cpg.cpg.layer import (
         HELD_INPUTS,
         held_state,
+        layer_period_kernel,
         layer_rhs_kernel,
         layer_state,
         layer_step_kernel,
@@ -123,6 +124,7 @@ def layer_cost_section(quick: bool) -> Section:
             r.oscillators, r.load)
     turn = layer_rhs_kernel.compiled(s, 2.0, *args, ds)
     full = held_state(r, policy, 0.05)
+    steps = round(discrete.sensor_period / discrete.time_step)
     kernels = {
         "right-hand side (layer_rhs_kernel)": lambda: layer_rhs_kernel.compiled(
             s, 2.0, *args, ds),
@@ -132,6 +134,11 @@ def layer_cost_section(quick: bool) -> Section:
             lambda: layer_step_kernel.compiled(
                 full, 2.0, 1e-3, full[-HELD_INPUTS:], False, True, 1.0, r.net.frequency,
                 r.oscillators, r.load, r.targets, np.empty_like(full), out),
+        f"a sensor period: {steps} such steps (layer_period_kernel)":
+            lambda: layer_period_kernel.compiled(
+                full, 2000, 1e-3, steps, full[-HELD_INPUTS:].copy(), True, 1.0,
+                r.net.frequency, r.oscillators, r.load, r.targets, np.empty_like(full),
+                np.empty(steps * (len(out) + 2))),
     }
     rows = [[name, f"{_us(fn, number):.1f}"] for name, fn in kernels.items()]
     for layer in (discrete, continuous):
@@ -142,8 +149,11 @@ def layer_cost_section(quick: bool) -> Section:
             port.FixValue(ctx, value)
         fresh = _fresh_contexts(ctx)
         if layer is discrete:
-            calls = {"discrete layer: its update through Drake (which allocates the result)":
-                     lambda f=fresh: discrete.EvalUniquePeriodicDiscreteUpdate(f())}
+            calls = {"discrete layer: its update through Drake, once per sensor period "
+                     "(which allocates the result)":
+                     lambda f=fresh: discrete.EvalUniquePeriodicDiscreteUpdate(f()),
+                     "discrete layer: desired_state output through Drake, once per step":
+                     lambda f=fresh: discrete.desired_state_output.Eval(f())}
         else:
             calls = {"continuous layer: derivatives through Drake (twice per RK2 step)":
                      lambda f=fresh: continuous.EvalTimeDerivatives(f()),

@@ -358,9 +358,33 @@ def layer_step_kernel(s, t, h, fresh, sampled, feedback, onset_s, frequency, osc
         s_next[n + i] = inputs[i]
 
 
-def _warm_up(r: LayerReadout) -> None:
+@kernel
+def layer_period_kernel(s, k0, h, steps, fresh, feedback, onset_s, frequency, oscillators,
+                        load, targets, s_next, period):
+    """`steps` steps of layer_step_kernel from s at plant step k0 (time k0·h), the inputs
+    sampled at the first (`fresh`) and held over the others: the discrete layer over one
+    sensor period (CpgLayer). Into s_next the state after them; into period a row per step:
+    the targets at its start (2·25), the rhythm neuron's (x, y) after it."""
+    K = (s.shape[0] - HELD_INPUTS - 3) // 2
+    width = period.shape[0] // steps
+    a, b = np.empty_like(s), np.empty_like(s)
+    for i in range(s.shape[0]):
+        a[i] = s[i]
+    for j in range(steps):
+        row = j * width
+        layer_step_kernel(a, (k0 + j) * h, h, fresh, j == 0, feedback, onset_s, frequency,
+                          oscillators, load, targets, b, period[row:row + width - 2])
+        period[row + width - 2] = b[0]
+        period[row + width - 1] = b[K]
+        a, b = b, a
+    for i in range(s.shape[0]):
+        s_next[i] = a[i]
+
+
+def _warm_up(r: LayerReadout, steps: int) -> None:
     """Compiles (or loads from numba's cache) the kernels for the argument types a simulation
-    passes, so that the first steps of a run do not pay for it: ~1 s once per process."""
+    passes (the discrete layer's `steps` per sensor period), so that the first steps of a run
+    do not pay for it: ~1 s once per process."""
     policy = Policy().vector()
     s = layer_state(r)
     ds, turn, dturn = layer_rhs(r, s, 0.0, policy, np.zeros(3), np.zeros(2), 0.0, True, 1.0)
@@ -368,10 +392,9 @@ def _warm_up(r: LayerReadout) -> None:
     full = held_state(r, policy, 0.0)
     full.setflags(write=False)  # the discrete layer reads its state through read-only views
     fresh = full[-HELD_INPUTS:].copy()  # and its inputs from a writable array
-    for sampled in (True, False):
-        layer_step_kernel.compiled(full, 0.0, 1e-3, fresh, sampled, True, 1.0,
-                                   r.net.frequency, r.oscillators, r.load, r.targets,
-                                   np.empty_like(full), np.empty(2 * len(MOTORS)))
+    layer_period_kernel.compiled(full, 0, 1e-3, steps, fresh, True, 1.0, r.net.frequency,
+                                 r.oscillators, r.load, r.targets, np.empty_like(full),
+                                 np.empty(steps * (2 * len(MOTORS) + 2)))
 
 
 def held_state(r: LayerReadout, policy, yaw_rate: float) -> np.ndarray:
@@ -418,15 +441,17 @@ def CpgLayer_(T):
         computed from it (direct feedthrough from the inputs). This is the system to
         linearise; the walk puts zero-order holds on its sensor inputs (sensor_period) and on
         its targets (the plant step).
-        time_step h > 0: the same layer with those holds inside, stepped once per h: s is
-        discrete state advanced by one step of second-order Runge–Kutta (Heun), the step the
-        Simulator's runge_kutta2 takes at max_step_size h; all four inputs are sampled every
+        time_step h > 0: the same layer with those holds inside. s is discrete state advanced
+        once per h by one step of second-order Runge–Kutta (Heun), the step the Simulator's
+        runge_kutta2 takes at max_step_size h; all four inputs are sampled every
         sensor_period (a multiple of h: NAO's 100 Hz motion cycle) and held, at the end of
-        that state; desired_state is discrete state holding the targets computed at the
-        step's start. Its targets are those of the continuous layer behind holds on its inputs
-        and its targets, to rounding, for one Python call per step instead of one per
-        integrator stage and per output, and input reads only at the sensor rate
-        (docs/walking.md).
+        that state. The inputs being held between samples, the layer's course over a sensor
+        period is known at its sample: one update there takes all its steps (one compiled
+        call), keeping the targets computed at each step's start, and desired_state holds
+        each over its plant step (from time and state: no update). Its targets are those of
+        the continuous layer behind holds on its inputs and its targets, to rounding, for one
+        Python update per sensor period and one output evaluation per step, instead of one
+        call per integrator stage and per output (docs/walking.md).
         """
 
         def _construct(self, network_set: network.LcpgnnSet, feedback: bool = True,
@@ -452,10 +477,10 @@ def CpgLayer_(T):
                                    if initial_policy is not None else None)
             self.readout = layer_readout(network_set)
             # The float instance calls the compiled kernel directly.
-            self._step_kernel = (layer_step_kernel.compiled if T is float
-                                 else layer_step_kernel.python)
-            if T is float:
-                _warm_up(self.readout)
+            self._period_kernel = (layer_period_kernel.compiled if T is float
+                                   else layer_period_kernel.python)
+            if T is float and self.time_step > 0:
+                _warm_up(self.readout, self._sensor_steps)
             self.arrays = self.readout.arrays
             K = self.arrays.num_neurons
             self._K = K
@@ -476,21 +501,24 @@ def CpgLayer_(T):
                     "desired_state", n, self.CalcDesiredState,
                     {self.all_input_ports_ticket(), self.all_state_ticket(),
                      self.time_ticket()})
+                phase_prerequisites = {self.all_state_ticket()}
             else:
                 policy0 = (self.initial_policy if self.initial_policy is not None
                            else Policy().vector())
+                # s after the latest sensor period, and that period (layer_period_kernel).
                 self._state_index = self.DeclareDiscreteState(BasicVector_[T](
                     held_state(self.readout, policy0, 0.0)))
-                self._targets_index = self.DeclareDiscreteState(BasicVector_[T](
-                    self.start_targets(policy0)))
+                self._period_index = self.DeclareDiscreteState(BasicVector_[T](
+                    self._start_period(policy0)))
                 self._static = (self.readout.net.frequency, self.readout.oscillators,
                                 self.readout.load, self.readout.targets)
-                self._no_inputs = np.zeros(HELD_INPUTS)
-                self.DeclarePeriodicDiscreteUpdateEvent(self.time_step, 0.0, self._step)
-                self.desired_state_output = self.DeclareStateOutputPort(
-                    "desired_state", self._targets_index)
+                self.DeclarePeriodicDiscreteUpdateEvent(self.sensor_period, 0.0, self._step)
+                phase_prerequisites = {self.time_ticket(),
+                                       self.discrete_state_ticket(self._period_index)}
+                self.desired_state_output = self.DeclareVectorOutputPort(
+                    "desired_state", n, self.CalcHeldTargets, phase_prerequisites)
             self.rhythm_phase_output = self.DeclareVectorOutputPort(
-                "rhythm_phase", 1, self.CalcPhase, {self.all_state_ticket()})
+                "rhythm_phase", 1, self.CalcPhase, phase_prerequisites)
 
         def start_targets(self, policy) -> np.ndarray:
             """The desired motor state (50) the layer commands at t = 0 under `policy`: its
@@ -507,7 +535,23 @@ def CpgLayer_(T):
             policy = np.asarray(policy, dtype=float)
             context.SetDiscreteState(self._state_index,
                                      held_state(self.readout, policy, yaw_rate))
-            context.SetDiscreteState(self._targets_index, self.start_targets(policy))
+            context.SetDiscreteState(self._period_index, self._start_period(policy))
+
+        def _start_period(self, policy) -> np.ndarray:
+            """The period before t = 0, every row the start targets and the start state's
+            rhythm neuron."""
+            s0 = layer_state(self.readout)
+            row = np.concatenate([self.start_targets(policy), s0[[0, self._K]]])
+            return np.tile(row, self._sensor_steps)
+
+        def _row(self, context) -> np.ndarray:
+            """The latest period's row for the context's time t: that of the step from
+            t − h, the latest step taken (periods start at multiples of sensor_period)."""
+            period = context.get_discrete_state(self._period_index).get_value()
+            width = len(period) // self._sensor_steps
+            start = (round(_value(context.get_time()) / self.time_step) - 1) \
+                % self._sensor_steps * width
+            return period[start:start + width]
 
         def _construct_copy(self, other, converter=None):
             Impl._construct(self, other.network_set, other.feedback, other.onset_s,
@@ -515,10 +559,8 @@ def CpgLayer_(T):
                             converter=converter)
 
         def _state(self, context):
-            """[x, y, ψ, g] (continuous) and, discrete, the held inputs after them."""
-            if self.time_step == 0:
-                return context.get_continuous_state_vector().CopyToVector()
-            return context.get_discrete_state(self._state_index).get_value()
+            """[x, y, ψ, g] of the continuous layer."""
+            return context.get_continuous_state_vector().CopyToVector()
 
         def _calc_rates(self, context, value):
             value.set_value(layer_rhs(
@@ -538,26 +580,26 @@ def CpgLayer_(T):
                 _value(context.get_time()), self.policy_input.Eval(context), self.feedback,
                 self.onset_s))
 
+        def CalcHeldTargets(self, context, output):
+            output.SetFromVector(self._row(context)[:-2])
+
         def _step(self, context, discrete_state):
-            # The inputs are read only when a sample is due; the kernel reads the state and
-            # writes the next one through views of the context's memory: no copies.
-            t = _value(context.get_time())
-            sampled = round(t / self.time_step) % self._sensor_steps == 0
-            fresh = self._no_inputs
-            if sampled:
-                fresh = np.concatenate([
-                    self.gyro_input.Eval(context), self.foot_forces_input.Eval(context),
-                    self.policy_input.Eval(context), self.yaw_rate_command_input.Eval(context)])
-            self._step_kernel(
-                context.get_discrete_state(self._state_index).get_value(), t, self.time_step,
-                fresh, sampled, self.feedback, self.onset_s, *self._static,
+            # The kernel reads the state and writes the next one and the period through views
+            # of the context's memory: no copies.
+            fresh = np.concatenate([
+                self.gyro_input.Eval(context), self.foot_forces_input.Eval(context),
+                self.policy_input.Eval(context), self.yaw_rate_command_input.Eval(context)])
+            self._period_kernel(
+                context.get_discrete_state(self._state_index).get_value(),
+                round(_value(context.get_time()) / self.time_step), self.time_step,
+                self._sensor_steps, fresh, self.feedback, self.onset_s, *self._static,
                 discrete_state.get_mutable_vector(self._state_index).get_mutable_value(),
-                discrete_state.get_mutable_vector(self._targets_index).get_mutable_value())
+                discrete_state.get_mutable_vector(self._period_index).get_mutable_value())
 
         def CalcPhase(self, context, output):
-            s = self._state(context)
-            K = self._K
-            output.SetFromVector([phase(s[:1], s[K:K + 1])[0]])
+            xy = (self._row(context)[-2:] if self.time_step > 0
+                  else self._state(context)[[0, self._K]])
+            output.SetFromVector(phase(xy[:1], xy[1:]))
 
     return Impl
 
