@@ -87,7 +87,7 @@ class HlduConfig:
 def steer(curvature_ahead: float, lateral: float, heading: float, config: HlduConfig) -> float:
     """κ_cmd of the module docstring (1/m)."""
     k = curvature_ahead - config.lateral_gain * lateral - config.heading_gain * heading
-    return float(np.clip(k, -MAX_CURVATURE, MAX_CURVATURE))
+    return min(max(float(k), -MAX_CURVATURE), MAX_CURVATURE)
 
 
 def torso_xy_yaw(plant_state) -> tuple[np.ndarray, float]:

@@ -118,7 +118,7 @@ class _Straight(PathGeometry):
     kind = "straight"
 
     def _eval(self, s):
-        return s.astype(complex), np.zeros_like(s), np.zeros_like(s)
+        return s.astype(complex), np.zeros(s.shape), np.zeros(s.shape)
 
     def _closest(self, z, near):
         return z.real.copy()
@@ -133,7 +133,7 @@ class _Arc(PathGeometry):
 
     def _eval(self, s):
         h = self._k * s
-        return (np.exp(1j * h) - 1.0) * self._to_z, h, np.full_like(s, self._k)
+        return (np.exp(1j * h) - 1.0) * self._to_z, h, np.full(s.shape, self._k)
 
     def _closest(self, z, near):
         # Angle swept from the start point, seen from the centre c = i/k, in the direction of

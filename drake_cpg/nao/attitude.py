@@ -52,6 +52,7 @@ where the means err by 0.15° on average (τ = 2 s).
 
 # No `from __future__ import annotations`: AttitudeConfig is loaded by yaml_load_typed.
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -90,14 +91,14 @@ def accelerometer_roll_pitch(f) -> np.ndarray:
 def roll_pitch_rates(angles, omega) -> np.ndarray:
     """(φ', θ') rad/s from the body rates ω (3,) rad/s at (φ, θ) rad."""
     (phi, theta), (wx, wy, wz) = angles, omega
-    return np.array([wx + np.tan(theta) * (np.sin(phi) * wy + np.cos(phi) * wz),
-                     np.cos(phi) * wy - np.sin(phi) * wz])
+    s, c = math.sin(phi), math.cos(phi)  # scalars: math's, numpy's values at less cost
+    return np.array([wx + np.tan(theta) * (s * wy + c * wz), c * wy - s * wz])
 
 
 def yaw_rate(angles, omega) -> float:
     """ψ' rad/s from the body rates ω (3,) rad/s at (φ, θ) rad."""
     (phi, theta), (_, wy, wz) = angles, omega
-    return float((np.sin(phi) * wy + np.cos(phi) * wz) / np.cos(theta))
+    return float((math.sin(phi) * wy + math.cos(phi) * wz) / math.cos(theta))
 
 
 def gravity_like(f, gate: float) -> bool:
@@ -147,7 +148,7 @@ class TorsoAttitude(LeafSystem):
             mean = (integral - x[3:9]) / c.period_s
             omega, f = mean[:3], mean[3:]
             turned = c.period_s * yaw_rate(x[:2], omega)
-            if np.isfinite(turned):
+            if math.isfinite(turned):
                 x[11] = np.remainder(x[11] + turned + np.pi, 2 * np.pi) - np.pi
             if x[2] == 0.0:
                 if gravity_like(f, c.gravity_gate):
@@ -156,7 +157,8 @@ class TorsoAttitude(LeafSystem):
                 x[10] += c.period_s
                 angles = complementary_step(x[:2], omega, f, c.period_s,
                                             min(c.time_constant_s, x[10]), c.gravity_gate)
-                if np.all(np.isfinite(angles)):  # a blown-up simulation's NaN is skipped
+                # A blown-up simulation's NaN is skipped.
+                if math.isfinite(angles[0]) and math.isfinite(angles[1]):
                     x[:2] = angles
         x[3:9], x[9] = integral, 1.0
         discrete_state.set_value(self._state, x)
