@@ -30,6 +30,9 @@ def test_quick_report_links_only_files_it_wrote(quick_report):
     missing = [link for link in links if not (out / link).is_file()]
     assert not missing
     assert "drake " in text and "at commit " in text
+    # Each section names the commit its experiment ran at: a result kept from an earlier
+    # commit must not pass for the index's.
+    assert text.count(", at commit ") == len(EXPERIMENTS)
 
 
 def test_o_neuron_learns_the_input_frequency_from_every_start(quick_report):

@@ -4,10 +4,12 @@ doi:10.1016/j.knosys.2013.12.003, run again on this project's NAO, as figures an
 OUT/index.md.
 
 Each experiment writes into OUT/<name>/ and, when it has finished, OUT/<name>/result.json
-(its markdown, wall time and whether it was quick): a killed run starts again at the first
-experiment without one (training resumes from its checkpoint); a finished experiment of the
-other kind (quick or full) is run again from scratch. The index is assembled from the results
-at the end, with the date, the machine, Drake's version and the commit.
+(its markdown, wall time, whether it was quick and the commit it ran at): a killed run starts
+again at the first experiment without one (training resumes from its checkpoint); a finished
+experiment of the other kind (quick or full) is run again from scratch. The index is assembled
+from the results at the end, with the date, the machine, Drake's version and the commit, and
+each section names the commit its experiment ran at: a result kept from an earlier commit
+says so (delete its folder to run it again).
 """
 
 import datetime as _dt
@@ -243,7 +245,8 @@ def make_report(out: str | Path, quick: bool = False, only: list[str] | None = N
                 start = time.perf_counter()
                 text = EXPERIMENTS[name](out / name, quick)
                 atomic_write(done, json.dumps({"markdown": text, "quick": quick,
-                                               "wall_s": time.perf_counter() - start}))
+                                               "wall_s": time.perf_counter() - start,
+                                               "commit": _commit()}))
             bar.update(1)
     parts = ["# The seed paper's experiments, again", "",
              "Shahbazi, Jamshidi, Monadjemi & Eslami, *Biologically inspired layered learning "
@@ -261,7 +264,8 @@ def make_report(out: str | Path, quick: bool = False, only: list[str] | None = N
         # Links inside an experiment's text are relative to its own folder.
         text = _prefix_links(text, name)
         parts += [f"## {TITLES[name]}", "", text, "",
-                  f"_{result['wall_s']:.0f} s{' (quick)' if result['quick'] else ''}._", ""]
+                  f"_{result['wall_s']:.0f} s{' (quick)' if result['quick'] else ''}, at "
+                  f"commit {result.get('commit', 'unknown')}._", ""]
     index = out / "index.md"
     atomic_write(index, "\n".join(parts))
     return index
