@@ -66,8 +66,8 @@ class ContactConfig:
     without them (SceneGraph's 1e6 N/m, 0.1 s) would otherwise act, whatever
     `penetration_allowance` says."""
 
-    # Normal stiffness of one sphere on the ground (N/m). Standing, each of the 8 spheres
-    # carries ≈ 6.5 N: 13 µm of penetration.
+    # Normal stiffness of one sphere on the ground (N/m). Standing, each of the 8 FSR spheres
+    # carries ≈ 6.5 N: 13 µm of penetration (the plates' corners stand 1 mm clear).
     point_stiffness: float = 5e5
     # Dissipation (s): SAP's linear Kelvin–Voigt damping is relaxation_time × stiffness. Chosen
     # by measurement (docs/nao-model.md): the open-loop teacher gait falls at 0.02 s.
