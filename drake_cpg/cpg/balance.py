@@ -41,8 +41,8 @@ the running mean of c (c̄ ← c̄ + h/(t + h) (c − c̄), t the time loaded): 
 from where the feet are loaded, not with a kick; so does ā over its first τ_a. ŝ keeps its
 τ_s from the start: the slope reflex turns the ankles, and the feet must stay flat while it
 does (a running-mean start, τ ≈ t, tipped a standing NAO over its heels: the tilt it then
-measured was its own). No
-weight on the feet (< MIN_LOAD_N in total): the estimates hold, and the sway reflex rests.
+measured was its own). No weight on the feet (< MIN_LOAD_N in total): the estimates hold, and
+the sway reflex rests.
 """
 
 # No `from __future__ import annotations`: BalanceConfig is loaded by yaml_load_typed.

@@ -28,7 +28,7 @@ from drake_cpg.nao.joints import COUPLED_JOINT, COUPLED_TO, FSRS, facts, model_p
 
 SOLE_SPHERE_RADIUS = 0.005  # m
 # Height of the foot plate's rim above the FSRs' contact plane (m): a flat foot stands on its
-# FSRs, and one tipped over its FSRs' front or rear edge by more than ≈ 2° (over a side: 6°)
+# FSRs, and one tipped over its FSRs' front or rear edge by more than ≈ 2° (a side: 4–6°)
 # lands on its plate's corners.
 RIM_GAP = 0.001
 # Rotor inertia of a NAO joint motor, kg·m², referred to the motor shaft. With the facts' gear
