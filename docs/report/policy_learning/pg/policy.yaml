@@ -1,42 +1,42 @@
 # drake_cpg MLR parameters, from `drake-cpg train`
 curvatures: [0.0, 0.5, 1.0, 2.0]
 policies:
-- frequency_scale: 1.1182231591494516
-  step_amplitude: 0.8499644815297348
+- frequency_scale: 1.05
+  step_amplitude: 0.9780287149696139
   turn: 0.0
-  lateral_sway: 1.0694819731746583
+  lateral_sway: 0.9462890696320827
   arm_swing: 1.0
-  torso_pitch: -0.03187411550411823
+  torso_pitch: -0.014737375234074868
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 4.734573121328096
+  heading_gain: 6.0
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
-  step_amplitude: 0.901423118538824
-  turn: 0.5873403617691046
-  lateral_sway: 1.0521869153621255
+  step_amplitude: 0.9685875785150627
+  turn: 0.5467836562534405
+  lateral_sway: 1.1
   arm_swing: 1.0
-  torso_pitch: -0.046441023016541016
+  torso_pitch: -0.029255323641684206
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 5.599585568678636
+  heading_gain: 4.0
   phase_reset_gain: 1.0
-- frequency_scale: 1.0
-  step_amplitude: 0.9
-  turn: 0.8746807235382086
-  lateral_sway: 0.9
+- frequency_scale: 0.95
+  step_amplitude: 0.9938609367515692
+  turn: 1.093567312506881
+  lateral_sway: 0.875965028988542
   arm_swing: 1.0
-  torso_pitch: -0.02999999999999997
+  torso_pitch: -0.06466243311863601
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 5.0
+  heading_gain: 6.0
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 2.3493614470764177
+  turn: 2.1871346250137615
   lateral_sway: 1.0
   arm_swing: 1.0
   torso_pitch: 0.0
