@@ -8,4 +8,8 @@ Layers (each a Drake system, see docs/architecture.md):
 plus nao (model, plant, sensors) and cli.
 """
 
+from drake_cpg.sim.python_systems import skip_witness_lookups
+
 __version__ = "0.1.0"
+
+skip_witness_lookups()  # every plant step queries each Python system (sim.python_systems)
