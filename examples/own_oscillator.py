@@ -21,7 +21,7 @@ from drake_cpg.llj.builders import MakeTrackingDiagram, llj_simulator_config
 from drake_cpg.llj.pid import LljConfig
 from drake_cpg.nao.joints import MOTORS
 from drake_cpg.nao.world import WorldConfig, motor_stand_pose
-from drake_cpg.sim.runtime import fixed_step_config, read_logs
+from drake_cpg.sim.runtime import fixed_step_config
 
 ROLL = {"LHipRoll": 1.0, "RHipRoll": 1.0, "LAnkleRoll": -1.0, "RAnkleRoll": -1.0}
 
@@ -69,7 +69,7 @@ def run(frequency_hz: float = 1.0, amplitude_rad: float = 0.06, duration: float 
     ApplySimulatorConfig(fixed_step_config(llj_simulator_config(), world.plant.time_step),
                          simulator)
     simulator.AdvanceTo(duration)
-    return read_logs(built.logs, simulator.get_context())
+    return built.logs.read(simulator.get_context())
 
 
 def main() -> None:

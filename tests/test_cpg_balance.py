@@ -19,7 +19,7 @@ from drake_cpg.nao.joints import MOTORS
 from drake_cpg.nao.sensors import fsr_positions
 from drake_cpg.nao.world import WorldConfig, motor_stand_pose
 from drake_cpg.sim.metrics import torso_height_and_tilt
-from drake_cpg.sim.runtime import add_logs, fixed_step_config, read_logs
+from drake_cpg.sim.runtime import add_logs, fixed_step_config
 
 
 def _stand(slope_deg: float, config: BalanceConfig | None, duration: float = 3.0):
@@ -48,7 +48,7 @@ def _stand(slope_deg: float, config: BalanceConfig | None, duration: float = 3.0
     ApplySimulatorConfig(fixed_step_config(llj_simulator_config(), world.plant.time_step),
                          simulator)
     simulator.AdvanceTo(duration)
-    return read_logs(logs, simulator.get_context())
+    return logs.read(simulator.get_context())
 
 
 def _pitch_from_gravity_deg(plant_state, slope_deg):

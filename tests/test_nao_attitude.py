@@ -26,7 +26,7 @@ from drake_cpg.nao.attitude import (
 from drake_cpg.nao.disturbances import AddTorsoPush, PushConfig
 from drake_cpg.nao.joints import MOTORS
 from drake_cpg.nao.world import GRAVITY, WorldConfig, motor_stand_pose
-from drake_cpg.sim.runtime import add_logs, fixed_step_config, read_logs
+from drake_cpg.sim.runtime import add_logs, fixed_step_config
 
 
 def test_accelerometer_angles_invert_gravity_in_the_body():
@@ -102,7 +102,7 @@ def _stand(world: WorldConfig, config: AttitudeConfig, push: PushConfig, duratio
     ApplySimulatorConfig(fixed_step_config(llj_simulator_config(), world.plant.time_step),
                          simulator)
     simulator.AdvanceTo(duration)
-    return read_logs(logs, simulator.get_context())
+    return logs.read(simulator.get_context())
 
 
 def _true_roll_pitch(plant_state: np.ndarray, slope_deg: float) -> np.ndarray:

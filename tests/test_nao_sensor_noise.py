@@ -10,7 +10,7 @@ from pydrake.systems.primitives import Adder, ConstantVectorSource, Integrator, 
 from drake_cpg.errors import InputError
 from drake_cpg.nao.sensor_noise import AddSensorNoise, SensorNoiseConfig
 from drake_cpg.nao.sensors import NaoSensors, center_of_pressure
-from drake_cpg.sim.runtime import add_logs, read_logs
+from drake_cpg.sim.runtime import add_logs
 
 PERIOD, STEP = 0.01, 0.002
 FSR = np.array([10.0, 12.0, 8.0, 9.0, 20.0, 18.0, 22.0, 21.0])
@@ -45,7 +45,7 @@ def _read(config: SensorNoiseConfig, duration: float, seed: int | None = None,
     if seed is not None:
         noisy.seed_sources(simulator.get_mutable_context(), seed)
     simulator.AdvanceTo(duration)
-    return read_logs(logs, simulator.get_context())
+    return logs.read(simulator.get_context())
 
 
 def test_the_noise_has_its_size_is_white_and_changes_once_per_sample_period():

@@ -4,10 +4,12 @@ with or without the progress bar."""
 import numpy as np
 import pytest
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource
 
 from drake_cpg.apps.stand import StandScenario, run_stand
 from drake_cpg.apps.walk import MakeWalkingDiagram, WalkScenario
-from drake_cpg.sim.runtime import fixed_step_config
+from drake_cpg.sim.runtime import add_logs, fixed_step_config
 
 
 @pytest.mark.parametrize("time_step", [1e-3, 2e-3, 5e-3])
@@ -36,3 +38,21 @@ def test_progress_bar_on_stderr_changes_nothing(capsys):
     assert "standing" in captured.err and "sim s" in captured.err and captured.out == ""
     for name in quiet.logs.signals:
         np.testing.assert_array_equal(quiet.logs[name], shown.logs[name])
+
+
+def test_logs_give_each_port_its_columns_and_clear():
+    """One sink logs every port through a multiplexer: each name must get its own port's
+    values (an offset or an order slip hands it a neighbour's), at every sample; clear()
+    must empty the log for the next run."""
+    builder = DiagramBuilder()
+    values = {"a": [1.0, 2.0, 3.0], "b": [4.0, 5.0], "c": [6.0]}
+    logs = add_logs(builder, {name: builder.AddSystem(ConstantVectorSource(v)).get_output_port()
+                              for name, v in values.items()}, period=0.1)
+    simulator = Simulator(builder.Build())
+    simulator.AdvanceTo(0.35)
+    read = logs.read(simulator.get_context())
+    np.testing.assert_allclose(read.t, [0.0, 0.1, 0.2, 0.3])
+    for name, v in values.items():
+        np.testing.assert_array_equal(read[name], np.tile(v, (4, 1)))
+    logs.clear(simulator.get_mutable_context())
+    assert len(logs.read(simulator.get_context()).t) == 0

@@ -27,7 +27,7 @@ from drake_cpg.io import require_finite
 from drake_cpg.mlr.mapping import GaitFigures
 from drake_cpg.mlr.policy import Policy
 from drake_cpg.mlr.system import MlrParams
-from drake_cpg.sim.runtime import advance, fixed_step_config, read_logs
+from drake_cpg.sim.runtime import advance, fixed_step_config
 
 logger = logging.getLogger(__name__)
 _FORK = get_context("fork")
@@ -68,8 +68,7 @@ class WalkRunner:
         context = self.simulator.get_mutable_context()
         context.SetTimeStateAndParametersFrom(self._defaults)
         self.built.set_episode(context, episode.mlr, episode.path)
-        for sink in self.built.logs.values():
-            sink.FindMutableLog(context).Clear()
+        self.built.logs.clear(context)
         self.simulator.Initialize()
         counters = self.built.vision_counters()
         reset = time.perf_counter() - start
@@ -77,7 +76,7 @@ class WalkRunner:
         advance(self.simulator, scenario.simulation_duration, progress=False)
         wall = time.perf_counter() - start
         summary = walk_summary(scenario, self.built, self.built.policy(episode.mlr, episode.path),
-                               read_logs(self.built.logs, context), wall, counters)
+                               self.built.logs.read(context), wall, counters)
         summary["reset_s"] = reset
         return summary
 

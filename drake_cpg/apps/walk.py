@@ -49,7 +49,7 @@ from drake_cpg.nao.joints import MOTORS
 from drake_cpg.nao.sensor_noise import AddSensorNoise, NoisySensors, SensorNoiseConfig
 from drake_cpg.nao.sensors import AddNaoLogs
 from drake_cpg.nao.world import NaoHandles, WorldConfig, set_default_stance, set_stance
-from drake_cpg.sim.runtime import LOG_PERIOD, RunLogs, check_duration, simulate
+from drake_cpg.sim.runtime import LOG_PERIOD, Logs, RunLogs, check_duration, simulate
 from drake_cpg.sim.viz import AddMeshcat
 
 
@@ -142,7 +142,7 @@ class WalkingDiagram:
     hldu: Hldu
     params: MlrParams  # the MLR the diagram was built with
     path: PathSpec  # and the path
-    logs: dict = field(default_factory=dict)
+    logs: Logs
     # The continuous layer's holds: targets, policy, yaw rate (the discrete one holds them).
     holds: tuple[ZeroOrderHold, ZeroOrderHold, ZeroOrderHold] | None = None
     camera: NaoCamera | None = None  # vision only

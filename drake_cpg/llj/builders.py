@@ -7,7 +7,7 @@ around a fixed-base NAO that `Linearize` and step responses use.
 """
 
 import dataclasses
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from pydrake.geometry import Meshcat
@@ -15,13 +15,14 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlantConfig
 from pydrake.systems.analysis import SimulatorConfig
 from pydrake.systems.framework import Diagram, DiagramBuilder, InputPort, LeafSystem, OutputPort
-from pydrake.systems.primitives import ConstantVectorSource, VectorLogSink
+from pydrake.systems.primitives import ConstantVectorSource
 
 from drake_cpg.llj.pid import JointPid, LljConfig
 from drake_cpg.nao.disturbances import AddTorsoPush, PushConfig
 from drake_cpg.nao.joints import MOTORS
 from drake_cpg.nao.sensors import AddJointEncoders, AddNaoLogs, AddNaoSensors, NaoSensors
 from drake_cpg.nao.world import AddNao, NaoHandles, WorldConfig, motor_stand_pose
+from drake_cpg.sim.runtime import Logs
 from drake_cpg.sim.viz import AddMeshcat
 
 
@@ -81,7 +82,7 @@ class TrackingDiagram:
     nao: NaoHandles
     sensors: NaoSensors
     llj: LljHandles
-    logs: dict[str, VectorLogSink] = field(default_factory=dict)
+    logs: Logs
 
 
 def MakeTrackingDiagram(world: WorldConfig, llj: LljConfig, source: LeafSystem, name: str,

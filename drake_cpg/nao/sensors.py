@@ -29,7 +29,7 @@ from pydrake.systems.sensors import Accelerometer, Gyroscope
 
 from drake_cpg.nao.joints import FEET, FSRS, IMU_ACCEL_FRAME, IMU_GYRO_FRAME, TORSO, facts
 from drake_cpg.nao.world import NaoHandles
-from drake_cpg.sim.runtime import LOG_PERIOD, add_logs
+from drake_cpg.sim.runtime import LOG_PERIOD, Logs, add_logs
 
 # A foot carrying less than this is unloaded: its centre of pressure is reported as 0.
 UNLOADED_N = 0.5
@@ -170,7 +170,7 @@ def AddNaoSensors(builder: DiagramBuilder, nao: NaoHandles) -> NaoSensors:
 
 def AddNaoLogs(builder: DiagramBuilder, nao: NaoHandles, sensors: NaoSensors,
                desired_state: OutputPort, period: float = LOG_PERIOD,
-               **extra: OutputPort) -> dict:
+               **extra: OutputPort) -> Logs:
     """The logs every NAO scenario keeps (sim.runtime.add_logs), every `period` s:
     plant_state, each sensor by its NaoSensors name, the desired motor state (2·25) and
     `extra` ports by their keyword."""

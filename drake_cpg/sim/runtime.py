@@ -1,9 +1,9 @@
 """Running a built diagram: one fixed-step simulation from the diagram's defaults, its logs, and
 a progress bar on stderr for runs a person waits on.
 
-A built diagram is any object with `.diagram` (a Drake Diagram) and `.logs` ({name:
-VectorLogSink}), and optionally `.initialize(root_context)` for the initial values a default
-context cannot hold; `add_logs` makes the sinks, every LOG_PERIOD s.
+A built diagram is any object with `.diagram` (a Drake Diagram) and `.logs` (Logs), and
+optionally `.initialize(root_context)` for the initial values a default context cannot hold;
+`add_logs` makes the logs, every LOG_PERIOD s.
 """
 
 # No `from __future__ import annotations`: callers' scenario dataclasses hold SimulatorConfig.
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator, SimulatorConfig
 from pydrake.systems.framework import DiagramBuilder, OutputPort
-from pydrake.systems.primitives import LogVectorOutput, VectorLogSink
+from pydrake.systems.primitives import LogVectorOutput, Multiplexer, VectorLogSink
 
 from drake_cpg.io import require_finite
 
@@ -41,14 +41,38 @@ class RunLogs:
         return self.signals[name]
 
 
+@dataclass
+class Logs:
+    """Named ports logged by one VectorLogSink through a Multiplexer of them: the Simulator
+    asks every leaf system for its next event at each step, and a sink per port cost ≈ 1 µs
+    per plant step each (docs/benchmarks.md)."""
+
+    sink: VectorLogSink
+    sizes: dict[str, int]  # the ports' sizes, in the multiplexer's order
+
+    def read(self, root_context) -> RunLogs:
+        log = self.sink.FindLog(root_context)
+        data, signals, start = log.data(), {}, 0
+        for name, size in self.sizes.items():
+            signals[name] = data[start:start + size].T.copy()
+            start += size
+        return RunLogs(t=log.sample_times().copy(), signals=signals)
+
+    def clear(self, root_context) -> None:
+        self.sink.FindMutableLog(root_context).Clear()
+
+
 def add_logs(builder: DiagramBuilder, ports: dict[str, OutputPort],
-             period: float = LOG_PERIOD) -> dict[str, VectorLogSink]:
-    """A logger per port, named `log_<name>`, sampling every `period` s."""
-    logs = {}
-    for name, port in ports.items():
-        logs[name] = LogVectorOutput(port, builder, period)
-        logs[name].set_name(f"log_{name}")
-    return logs
+             period: float = LOG_PERIOD) -> Logs:
+    """Logs every port by its name, sampling every `period` s (systems `logged_signals` and
+    `log`)."""
+    sizes = {name: port.size() for name, port in ports.items()}
+    mux = builder.AddNamedSystem("logged_signals", Multiplexer(list(sizes.values())))
+    for i, port in enumerate(ports.values()):
+        builder.Connect(port, mux.get_input_port(i))
+    sink = LogVectorOutput(mux.get_output_port(), builder, period)
+    sink.set_name("log")
+    return Logs(sink, sizes)
 
 
 def fixed_step_config(simulator: SimulatorConfig, time_step: float,
@@ -79,7 +103,7 @@ def simulate(built, duration: float, simulator: SimulatorConfig, time_step: floa
     start = time.perf_counter()
     advance(sim, duration, progress, label)
     wall = time.perf_counter() - start
-    return read_logs(built.logs, sim.get_context()), wall
+    return built.logs.read(sim.get_context()), wall
 
 
 def progress_bar(progress: bool | None, **tqdm_args):
@@ -105,12 +129,3 @@ def advance(sim: Simulator, duration: float, progress: bool | None = None,
             t = min(duration, t + PROGRESS_CHUNK_S)
             sim.AdvanceTo(t, interruptible=False)
             bar.update(round(t - bar.n, 3))
-
-
-def read_logs(logs: dict[str, VectorLogSink], root_context) -> RunLogs:
-    signals, t = {}, np.zeros(0)
-    for name, sink in logs.items():
-        log = sink.FindLog(root_context)
-        t = log.sample_times()
-        signals[name] = log.data().T.copy()
-    return RunLogs(t=t, signals=signals)
