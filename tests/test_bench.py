@@ -53,6 +53,24 @@ def test_a_partial_bench_keeps_the_sections_it_did_not_measure():
     assert again.count("by `bench`") == 1 and again.count("by `bench --only b c`") == 2
 
 
+def test_a_full_bench_keeps_the_hand_written_sections(tmp_path, monkeypatch):
+    """docs/benchmarks.md has sections no benchmark writes (what each speed-up saved): a run
+    of every benchmark must rewrite the measured ones and keep those."""
+    import argparse
+
+    import drake_cpg.bench
+    from drake_cpg.bench import Section
+    from drake_cpg.cli.bench import run
+
+    out = tmp_path / "benchmarks.md"
+    out.write_text("# Benchmarks\n\n## A\n\nold\n\n## Notes\n\nby hand\n")
+    monkeypatch.setattr(drake_cpg.bench, "run_all",
+                        lambda quick, only: [Section("A", ["x"], [["new"]])])
+    assert run(argparse.Namespace(quick=True, only=None, out=str(out), json=True)) == 0
+    text = out.read_text()
+    assert "by hand" in text and "| new |" in text and "old" not in text
+
+
 def test_the_robustness_ladders_climb_in_worker_processes():
     from drake_cpg.bench.robust import robust_section
 

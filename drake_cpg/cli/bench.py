@@ -12,8 +12,7 @@ def add_parser(sub) -> None:
     p.add_argument("--out", default="docs/benchmarks.md", help="markdown file to write")
     p.add_argument("--quick", action="store_true", help="short runs (smoke test of the bench)")
     p.add_argument("--only", nargs="+", metavar="NAME",
-                   help="only these benchmarks (nao, cpg, walk, rollouts, robust); the other "
-                   "sections of --out are kept")
+                   help="only these benchmarks (nao, cpg, walk, rollouts, robust)")
     p.add_argument("--json", action="store_true", help="print all figures as one JSON line")
     p.set_defaults(func=run)
 
@@ -25,8 +24,10 @@ def run(args) -> int:
     sections = run_all(quick=args.quick, only=args.only)
     command = "drake-cpg bench" + (" --quick" if args.quick else "") + (
         f" --only {' '.join(args.only)}" if args.only else "")
+    # Sections of --out that this run does not measure stay: other benchmarks' (--only) and
+    # the hand-written ones.
     previous = ""
-    if args.only and os.path.exists(args.out):
+    if os.path.exists(args.out):
         with open(args.out, encoding="utf-8") as f:
             previous = f.read()
     atomic_write(args.out, render(sections, command, previous))
