@@ -28,10 +28,11 @@ from pydrake.systems.primitives import (
     Demultiplexer,
     DiscreteTimeIntegrator,
     Integrator,
-    MatrixGain,
     Multiplexer,
     Saturation,
+    SparseMatrixGain,
 )
+from scipy.sparse import csc_matrix
 
 from drake_cpg.errors import InputError
 from drake_cpg.io import require_finite
@@ -96,8 +97,8 @@ def pid_torque(e, edot, s, kp, kd, tau_max):
 
 class JointPid(Diagram):
     """One PID per motor (n motors, MOTORS order on the NAO), built from Drake's C++ primitives
-    (Multiplexer, MatrixGain, Saturation, Integrator), so it costs nothing in Python, converts
-    to AutoDiffXd and linearises.
+    (Multiplexer, SparseMatrixGain, Saturation, Integrator), so it costs nothing in Python,
+    converts to AutoDiffXd and linearises.
 
     Input  desired_state (2n): desired angles (rad) then desired rates (rad/s).
     Input  estimated_state (2n): encoder angles (rad) then rates (rad/s).
@@ -123,15 +124,17 @@ class JointPid(Diagram):
         # z = [q_d, v_d, q, v, s]
         mux = b.AddNamedSystem("stack", Multiplexer([2 * n, 2 * n, n]))
         # [ki·e ; u] with e = q_d − q, ė = v_d − v, u = kp·e + kd·ė + s
-        terms = b.AddNamedSystem("pid_terms", MatrixGain(np.block([
+        # Sparse gains: a dense product of these mostly-zero matrices cost the walk ≈ 5 µs per
+        # plant step (docs/benchmarks.md); the same nonzero terms, summed in the same order.
+        terms = b.AddNamedSystem("pid_terms", SparseMatrixGain(csc_matrix(np.block([
             [np.diag(ki), zero, -np.diag(ki), zero, zero],
-            [np.diag(kp), np.diag(kd), -np.diag(kp), -np.diag(kd), eye]])))
+            [np.diag(kp), np.diag(kd), -np.diag(kp), -np.diag(kd), eye]]))))
         split = b.AddNamedSystem("split", Demultiplexer([n, n]))
         saturation = b.AddNamedSystem("saturation", Saturation(-tau, tau))
         # ṡ = ki·e + k_aw·(u_sat − u)
         windup = b.AddNamedSystem("windup_stack", Multiplexer([n, n, n]))
-        rate = b.AddNamedSystem("integral_rate", MatrixGain(np.hstack([
-            eye, -np.diag(k_aw), np.diag(k_aw)])))
+        rate = b.AddNamedSystem("integral_rate", SparseMatrixGain(csc_matrix(np.hstack([
+            eye, -np.diag(k_aw), np.diag(k_aw)]))))
         integral = b.AddNamedSystem("integral", Integrator(n) if time_step == 0 else
                                     DiscreteTimeIntegrator(n, time_step))
         b.Connect(mux.get_output_port(), terms.get_input_port())

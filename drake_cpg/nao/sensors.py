@@ -24,8 +24,9 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import ContactResults
 from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort, ValueProducer
-from pydrake.systems.primitives import MatrixGain
+from pydrake.systems.primitives import SparseMatrixGain
 from pydrake.systems.sensors import Accelerometer, Gyroscope
+from scipy.sparse import csc_matrix
 
 from drake_cpg.nao.joints import FEET, FSRS, IMU_ACCEL_FRAME, IMU_GYRO_FRAME, TORSO, facts
 from drake_cpg.nao.world import NaoHandles
@@ -181,8 +182,8 @@ def AddNaoLogs(builder: DiagramBuilder, nao: NaoHandles, sensors: NaoSensors,
 
 def AddJointEncoders(builder: DiagramBuilder, nao: NaoHandles) -> OutputPort:
     """Motor joint angles and rates (2·25, rad then rad/s) from the plant state, by a selector
-    matrix (all C++)."""
+    matrix (all C++; sparse: its dense product cost the walk ≈ 5 µs per plant step)."""
     selector = nao.plant.MakeStateSelectorMatrix(nao.motor_joint_indices())
-    encoders = builder.AddNamedSystem("joint_encoders", MatrixGain(selector))
+    encoders = builder.AddNamedSystem("joint_encoders", SparseMatrixGain(csc_matrix(selector)))
     builder.Connect(nao.plant.get_state_output_port(), encoders.get_input_port())
     return encoders.get_output_port()
