@@ -125,7 +125,7 @@ class JointPid(Diagram):
         mux = b.AddNamedSystem("stack", Multiplexer([2 * n, 2 * n, n]))
         # [ki·e ; u] with e = q_d − q, ė = v_d − v, u = kp·e + kd·ė + s
         # Sparse gains: a dense product of these mostly-zero matrices cost the walk ≈ 5 µs per
-        # plant step (docs/benchmarks.md); the same nonzero terms, summed in the same order.
+        # plant step (docs/benchmarks.md); the walk's logs are the same bit for bit.
         terms = b.AddNamedSystem("pid_terms", SparseMatrixGain(csc_matrix(np.block([
             [np.diag(ki), zero, -np.diag(ki), zero, zero],
             [np.diag(kp), np.diag(kd), -np.diag(kp), -np.diag(kd), eye]]))))
