@@ -6,6 +6,7 @@ from __future__ import annotations
 import fcntl
 import hashlib
 import math
+import numbers
 import os
 import stat
 import tempfile
@@ -303,6 +304,16 @@ def load_yaml_typed(path: str | os.PathLike | None, schema: type[T], *,
             first = " ".join(str(e).split())
             raise InputError(f"{name}: {first}") from e
     return value
+
+
+def require_int(name: str, value, *, lo: int = 0, hi: int | None = None,
+                what: str = "an integer") -> int:
+    """Checks one integer parameter (a bool or a float is none) and names it in the error."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < lo or (
+            hi is not None and value > hi):
+        bounds = f">= {lo}" if hi is None else f"from {lo} to {hi}"
+        raise InputError(f"{name} must be {what} {bounds}, got {value!r}")
+    return int(value)
 
 
 def require_finite(name: str, value: float, *, positive: bool = False,

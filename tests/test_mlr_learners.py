@@ -233,10 +233,12 @@ def test_bad_construction_is_refused_with_one_line():
          "evaluate_policy", lambda: make_learner("pg", x0, lo, hi, options={"eta": 1.0})),
         ("options of learner 'cmaes' must be CmaesOptions, got PgOptions",
          lambda: make_learner("cmaes", x0, lo, hi, options=PgOptions())),
-        ("seed must be an integer in [0, 2**32), got -1",
+        ("seed must be an integer from 0 to 4294967295, got -1",
          lambda: make_learner("pg", x0, lo, hi, seed=-1)),
-        ("seed must be an integer in [0, 2**32), got 1.5",
+        ("seed must be an integer from 0 to 4294967295, got 1.5",
          lambda: make_learner("cmaes", x0, lo, hi, seed=1.5)),
+        ("seed must be an integer from 0 to 4294967295, got 4294967296",
+         lambda: make_learner("cmaes", x0, lo, hi, seed=2**32)),
     ]
     for message, call in cases:
         _refused(message, call)

@@ -25,7 +25,7 @@ from drake_cpg.nao.world import AddNao, WorldConfig
     (CameraConfig(camera="CameraSide"), "camera must be one of"),
     (CameraConfig(width=0, height=0), "width must be a whole number"),
     (CameraConfig(width=-160, height=-120), "width must be a whole number"),
-    (CameraConfig(width=4000, height=3000), r"width must be a whole number of pixels in \[8, "),
+    (CameraConfig(width=4000, height=3000), "width must be a whole number of pixels from 8 to "),
     (CameraConfig(width=160.5), "width must be a whole number"),
     (CameraConfig(width=160, height=100), "4:3"),
     (CameraConfig(rate_hz=0.0), "rate_hz must be > 0"),

@@ -34,7 +34,7 @@ from drake_cpg.cpg.persistence import load_network
 from drake_cpg.cpg.policy import Policy
 from drake_cpg.errors import InputError, Interrupted, RunError
 from drake_cpg.hldu.paths import PathSpec
-from drake_cpg.io import require_finite
+from drake_cpg.io import require_finite, require_int
 from drake_cpg.mlr.mapping import GaitFigures
 from drake_cpg.mlr.system import MlrParams
 from drake_cpg.sim.python_systems import skip_witness_lookups
@@ -145,9 +145,7 @@ class Executor:
     def __init__(self, scenario: WalkScenario, workers: int, timeout_s: float):
         scenario.validate()
         limit = (os.cpu_count() or 1) * 64
-        if isinstance(workers, bool) or not isinstance(workers, int) or \
-                not 1 <= workers <= limit:
-            raise InputError(f"workers must be an integer from 1 to {limit}, got {workers!r}")
+        require_int("workers", workers, lo=1, hi=limit)
         self.scenario, self.workers = scenario, workers
         self.timeout_s = require_finite("rollout timeout (s)", timeout_s)
         if not MIN_TIMEOUT_S <= self.timeout_s <= MAX_TIMEOUT_S:

@@ -47,6 +47,7 @@ from drake_cpg.io import (
     load_yaml_typed,
     read_checked,
     require_finite,
+    require_int,
     with_checksum,
 )
 from drake_cpg.mlr.learners import LEARNERS, Learner, make_learner
@@ -111,10 +112,8 @@ class TrainConfig:
             raise InputError(f"unknown learner {self.learner!r}; known: {', '.join(LEARNERS)}")
         if "rollouts" in self.learner_options:
             raise InputError("set the learner's rollouts with rollouts_per_iteration")
-        for name, value, lo in (("iterations", self.iterations, 1),
-                                ("rollouts per iteration", self.rollouts_per_iteration, 2)):
-            if isinstance(value, bool) or not isinstance(value, int) or value < lo:
-                raise InputError(f"{name} must be an integer >= {lo}, got {value!r}")
+        require_int("iterations", self.iterations, lo=1)
+        require_int("rollouts per iteration", self.rollouts_per_iteration, lo=2)
         if self.rollouts() > MAX_ROLLOUTS:
             raise InputError(
                 f"{self.iterations} iterations × {self.rollouts_per_iteration} rollouts × "
@@ -129,8 +128,7 @@ class TrainConfig:
             raise InputError(f"init must be default, straight or an MLR parameter file; "
                              f"{self.init!r} is none")
         require_finite("velocity penalty", self.velocity_penalty, nonnegative=True)
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise InputError(f"seed must be an integer >= 0, got {self.seed!r}")
+        require_int("seed", self.seed)
         self.episode.validate()
         return self
 

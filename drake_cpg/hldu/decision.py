@@ -41,7 +41,7 @@ from drake_cpg.errors import InputError
 from drake_cpg.hldu import paths
 from drake_cpg.hldu.path_geometry import MAX_CURVATURE
 from drake_cpg.hldu.vision_fit import VisionConfig
-from drake_cpg.io import require_finite
+from drake_cpg.io import require_finite, require_int
 from drake_cpg.nao.camera import CameraConfig
 from drake_cpg.sim.metrics import torso_yaw
 
@@ -78,8 +78,7 @@ class HlduConfig:
         require_finite("hldu.period_s", self.period_s, positive=True, hi=1.0)
         require_finite("hldu.search_curvature", self.search_curvature, nonnegative=True,
                        hi=MAX_CURVATURE)
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise InputError(f"hldu.seed must be an integer >= 0, got {self.seed!r}")
+        require_int("hldu.seed", self.seed)
         self.camera.validate()
         self.vision.validate()
         return self

@@ -40,7 +40,7 @@ import cma
 import numpy as np
 
 from drake_cpg.errors import InputError
-from drake_cpg.io import require_finite
+from drake_cpg.io import require_finite, require_int
 
 # K's cost guard: each iteration asks its K candidates at once, and the walks of one
 # iteration take hours of a core at this many.
@@ -48,11 +48,7 @@ MAX_ROLLOUTS = 10_000
 
 
 def _require_rollouts(value) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or not (
-            2 <= value <= MAX_ROLLOUTS):
-        raise InputError(f"rollouts (K) must be an integer from 2 to {MAX_ROLLOUTS}, got "
-                         f"{value!r}")
-    return int(value)
+    return require_int("rollouts (K)", value, lo=2, hi=MAX_ROLLOUTS)
 
 
 @dataclass
@@ -147,10 +143,7 @@ def _vector(name: str, value, n: int | None = None) -> np.ndarray:
 
 def _require_seed(seed) -> int:
     # np.random.seed (pycma's stream) takes seeds in [0, 2**32).
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or not (
-            0 <= seed < 2**32):
-        raise InputError(f"seed must be an integer in [0, 2**32), got {seed!r}")
-    return int(seed)
+    return require_int("seed", seed, hi=2**32 - 1)
 
 
 _STATE_KEYS = ("learner", "x0", "lower", "upper", "seed", "options", "history")

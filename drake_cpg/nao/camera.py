@@ -45,7 +45,7 @@ from pydrake.systems.framework import DiagramBuilder, LeafSystem, OutputPort
 from pydrake.systems.sensors import CameraInfo, ImageRgba8U, RgbdSensor
 
 from drake_cpg.errors import InputError
-from drake_cpg.io import require_finite
+from drake_cpg.io import require_finite, require_int
 from drake_cpg.nao.joints import COUPLED_JOINT, COUPLED_TO, MOTORS, SOLES, TORSO, model_path
 from drake_cpg.nao.world import NaoHandles
 
@@ -74,9 +74,7 @@ class CameraConfig:
             raise InputError(f"camera must be one of {', '.join(CAMERAS)}, got {self.camera!r}")
         for name, v, hi in (("width", self.width, MAX_WIDTH_PX),
                             ("height", self.height, MAX_WIDTH_PX * 3 // 4)):
-            if not isinstance(v, int | np.integer) or isinstance(v, bool) or not 8 <= v <= hi:
-                raise InputError(f"camera {name} must be a whole number of pixels in [8, {hi}], "
-                                 f"got {v!r}")
+            require_int(f"camera {name}", v, lo=8, hi=hi, what="a whole number of pixels")
         if 3 * self.width != 4 * self.height:
             raise InputError(f"camera resolution must be 4:3 like NAO's, got "
                              f"{self.width}x{self.height}")

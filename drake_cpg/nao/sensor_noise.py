@@ -38,7 +38,7 @@ from pydrake.systems.primitives import (
 )
 
 from drake_cpg.errors import InputError
-from drake_cpg.io import require_finite
+from drake_cpg.io import require_finite, require_int
 from drake_cpg.nao.sensors import NaoSensors, center_of_pressure, fsr_positions
 
 
@@ -58,8 +58,7 @@ class SensorNoiseConfig:
                        hi=100.0)
         require_finite("FSR noise", self.fsr_N, nonnegative=True, hi=100.0)
         require_finite("sensor delay", self.delay_s, nonnegative=True, hi=1.0)
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise InputError(f"sensor noise seed must be an integer >= 0, got {self.seed!r}")
+        require_int("sensor noise seed", self.seed)
         if time_step:
             self.delay_steps(time_step)
 

@@ -33,7 +33,7 @@ from pydrake.multibody.plant import (
 from pydrake.multibody.tree import ModelInstanceIndex, PdControllerGains
 
 from drake_cpg.errors import InputError
-from drake_cpg.io import require_finite
+from drake_cpg.io import require_finite, require_int
 from drake_cpg.nao.joints import (
     COUPLED_JOINT,
     COUPLED_TO,
@@ -122,8 +122,7 @@ class TerrainConfig:
         require_finite("terrain start", self.start_m, lo=-10.0, hi=10.0)
         require_finite("terrain length", self.length_m, positive=True, hi=20.0)
         require_finite("terrain width", self.width_m, positive=True, hi=10.0)
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise InputError(f"terrain seed must be an integer >= 0, got {self.seed!r}")
+        require_int("terrain seed", self.seed)
 
     def tiles(self) -> np.ndarray:
         """(N, 3) tile centres x, y (m) and top heights (m); none on flat ground."""
