@@ -274,14 +274,16 @@ def _check_tags(text: str, name: str) -> None:
 
 
 def load_yaml_typed(path: str | os.PathLike | None, schema: type[T], *,
-                    data: str | None = None, defaults: T | None = None) -> T:
-    """Loads a dataclass from a YAML file (and/or a YAML string applied after it).
+                    data: str | None = None, defaults: T | None = None,
+                    child_name: str | None = None, data_name: str = "override") -> T:
+    """Loads a dataclass from a YAML file (its `child_name` entry, if given) and/or a YAML
+    string applied after it.
 
     Drake's `yaml_load_typed` does the typing: unknown keys and wrong types fail. Its
-    exceptions are turned into one-line InputErrors naming the file. A tag Drake would ignore
-    (on the root, or a `!!python/...` one) is refused.
+    exceptions are turned into one-line InputErrors naming the file (or `data_name`). A tag
+    Drake would ignore (on the root, or a `!!python/...` one) is refused.
     """
-    from pydrake.common.yaml import yaml_load_typed
+    from pydrake.common.yaml import yaml_load, yaml_load_typed
 
     value = defaults if defaults is not None else schema()
     sources = []
@@ -293,9 +295,15 @@ def load_yaml_typed(path: str | os.PathLike | None, schema: type[T], *,
             text = p.read_text()
         except (OSError, UnicodeDecodeError) as e:
             raise InputError(f"cannot read {p}: {e}") from None
-        sources.append((str(p), text, dict(filename=str(p))))
+        sources.append((str(p), text, dict(filename=str(p), child_name=child_name)))
+        if child_name is not None:
+            _check_tags(text, str(p))
+            names = _top_level_keys(yaml_load, p)
+            if child_name not in names:
+                raise InputError(f"{p}: no scenario {child_name!r}; it has "
+                                 f"{', '.join(map(str, names)) or 'none'}")
     if data is not None:
-        sources.append(("override", data, dict(data=data)))
+        sources.append((data_name, data, dict(data=data)))
     for name, text, kwargs in sources:
         _check_tags(text, name)
         try:
@@ -303,6 +311,34 @@ def load_yaml_typed(path: str | os.PathLike | None, schema: type[T], *,
         except Exception as e:  # Drake raises RuntimeError/TypeError with multi-line text
             first = " ".join(str(e).split())
             raise InputError(f"{name}: {first}") from e
+    return value
+
+
+def _top_level_keys(yaml_load, path: Path) -> list:
+    try:
+        data = yaml_load(filename=str(path))
+    except Exception as e:  # noqa: BLE001 - a malformed file: one line naming it
+        raise InputError(f"{path}: {' '.join(str(e).split())}") from e
+    if not isinstance(data, dict):
+        raise InputError(f"{path}: a scenario file maps names to scenarios")
+    return list(data)
+
+
+def load_scenario(schema: type[T], filename: str | os.PathLike | None = None,
+                  scenario_name: str | None = None, scenario_text: str | None = None,
+                  *, overrides: str | None = None, overrides_name: str = "overrides") -> T:
+    """A scenario loaded as Drake's examples/hardware_sim loads one: the scenario named
+    `scenario_name` in the YAML file `filename` (without a name, the whole file is one
+    scenario; without a file, the schema's defaults), then `scenario_text`, a YAML text over
+    it (`{simulation_duration: 3}`), then `overrides`, one more such text (the CLI's short
+    flags). Every step goes through yaml_load_typed: an unknown key or a wrong type is one
+    InputError naming where it came from."""
+    if scenario_name is not None and filename is None:
+        raise InputError("a scenario name needs a scenario file")
+    value = load_yaml_typed(filename, schema, child_name=scenario_name)
+    for name, text in (("scenario text", scenario_text), (overrides_name, overrides)):
+        if text is not None:
+            value = load_yaml_typed(None, schema, data=text, defaults=value, data_name=name)
     return value
 
 

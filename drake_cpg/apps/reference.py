@@ -3,7 +3,8 @@ YAML files load into: every field with its type, default, bounds and the comment
 it in the source.
 
 A field's documentation is its trailing comment, or the comment lines right above it; its
-bounds are those its class's `validate` passes to `require_finite` for it (`self.<field>`).
+bounds are those its class's `validate` passes to `require_finite` or `require_int` for it
+(`self.<field>`).
 Drake's own configuration types (SimulatorConfig, MultibodyPlantConfig) appear as fields with
 their defaults; their keys are Drake's (its documentation). `undocumented()` names every field
 of ours that has no comment: the test that compares the generated text with
@@ -24,10 +25,10 @@ from drake_cpg.apps.train import TrainConfig
 from drake_cpg.apps.walk import WalkScenario
 
 # The files a user writes, by the command that reads them.
-ROOTS = (("walk scenario (`drake-cpg walk --config`)", WalkScenario),
-         ("stand scenario (`drake-cpg stand --config`)", StandScenario),
-         ("training (`drake-cpg train --config`)", TrainConfig),
-         ("teaching (`drake-cpg teach --config`)", TeachConfig))
+ROOTS = (("walk scenario (`drake-cpg walk --scenario-file`)", WalkScenario),
+         ("stand scenario (`drake-cpg stand --scenario-file`)", StandScenario),
+         ("training (`drake-cpg train --scenario-file`)", TrainConfig),
+         ("teaching (`drake-cpg teach --scenario-file`)", TeachConfig))
 
 
 def _comments(cls) -> dict[str, str]:
@@ -63,11 +64,14 @@ def _bounds(cls) -> dict[str, str]:
     tree = ast.parse(textwrap.dedent(inspect.getsource(validate)))
     out = {}
     for call in ast.walk(tree):
-        if not (isinstance(call, ast.Call) and getattr(call.func, "id", "") == "require_finite"
+        check = getattr(getattr(call, "func", None), "id", "")
+        if not (isinstance(call, ast.Call) and check in ("require_finite", "require_int")
                 and len(call.args) >= 2 and isinstance(call.args[1], ast.Attribute)
                 and getattr(call.args[1].value, "id", "") == "self"):
             continue
         kw = {k.arg: ast.unparse(k.value) for k in call.keywords}
+        if check == "require_int":
+            kw.setdefault("lo", "0")
         parts = []
         if kw.get("positive") == "True":
             parts.append("> 0")
@@ -139,7 +143,12 @@ def reference() -> str:
            "(`drake_cpg.apps.reference`); `tests/test_apps_reference.py` fails when this file "
            "and the code differ, or when a field has no comment in the source. Unknown keys "
            "are refused; a value outside its bounds is refused with one line naming it. "
-           "Sections nest: `world: {contact: {point_stiffness: 3e5}}`.", ""]
+           "Sections nest: `world: {contact: {point_stiffness: 3e5}}`. A command reads its "
+           "file with `--scenario-file F` (`--config F`), a file of named scenarios with "
+           "`--scenario-file F --scenario-name N` (examples/scenarios.yaml), YAML over it with "
+           "`--scenario-text '{...}'`, and its short flags write these same keys (`--help` "
+           "names each flag's). Why a default has its value: the docs named in its "
+           "meaning.", ""]
     done = set()
     for title, root in ROOTS:
         out += [f"## {title}", ""]

@@ -9,66 +9,12 @@ from pathlib import Path
 from drake_cpg.errors import InputError
 
 
-def add_world_args(p, duration: bool = True) -> None:
-    """The world flags (WORLD_FLAGS) and --config; `duration` adds --duration."""
-    if duration:
-        p.add_argument("--duration", type=float, metavar="S", help="simulated time, s")
-    p.add_argument("--time-step", type=float, metavar="DT", help="plant time step, s")
-    p.add_argument("--slope-deg", type=float, metavar="A", help="ground slope, deg (±45)")
-    p.add_argument("--friction", type=float, metavar="MU", help="sole–ground friction")
-    p.add_argument("--push-ns", type=float, metavar="P",
-                   help="push the torso by P N·s (constant force over 0.1 s)")
-    p.add_argument("--push-at", type=float, metavar="T", help="push start time, s (default 1)")
-    p.add_argument("--push-dir", metavar="DIR", help="push direction: forward (default), "
-                   "backward, left, right, or degrees counter-clockwise from forward")
-    p.add_argument("--terrain", metavar="KIND", help="flat (default) or rough: tiles of "
-                   "random height")
-    p.add_argument("--roughness", type=float, metavar="H", help="rough terrain: largest tile "
-                   "height, m (default 0.005)")
-    p.add_argument("--seed", type=int, metavar="S", help="seed of all that is random: the "
-                   "terrain, the sensor noise, a learner (default 0)")
-    p.add_argument("--config", metavar="FILE.yaml", help="scenario YAML (flags override it)")
-
-
 def add_output_args(p) -> None:
     p.add_argument("--meshcat", action="store_true", help="serve Meshcat live (prints the URL)")
     p.add_argument("--record", metavar="OUT.html", help="write a self-contained Meshcat replay")
     p.add_argument("--plot", metavar="OUT.png", help="write a PNG of the run's traces")
     p.add_argument("--json", action="store_true",
                    help="print the summary as one JSON object on the last line")
-
-
-# Flag (argparse dest) → the scenario field it sets, as a dotted path.
-WORLD_FLAGS = {
-    "duration": "simulation_duration", "time_step": "world.plant.time_step",
-    "slope_deg": "world.slope_deg", "friction": "world.friction",
-    "push_ns": "push.impulse_Ns", "push_at": "push.start_s",
-    "terrain": "world.terrain.kind", "roughness": "world.terrain.roughness_m",
-    "seed": "world.terrain.seed",
-}
-
-
-def apply_flags(args, target, flags: dict[str, str]) -> None:
-    """Copies the flags that were given (not None) onto the fields of `target` they name."""
-    for dest, path in flags.items():
-        value = getattr(args, dest, None)
-        if value is None:
-            continue
-        *parents, leaf = path.split(".")
-        obj = target
-        for name in parents:
-            obj = getattr(obj, name)
-        setattr(obj, leaf, value)
-
-
-def apply_world_args(args, scenario) -> None:
-    """Copies the world flags that were given onto `scenario` (which has world, push and
-    simulation_duration)."""
-    from drake_cpg.nao.disturbances import push_direction
-
-    apply_flags(args, scenario, WORLD_FLAGS)
-    if getattr(args, "push_dir", None) is not None:
-        scenario.push.direction_deg = push_direction(args.push_dir)
 
 
 def run_scenario(args, make_scenario, run, plot) -> int:

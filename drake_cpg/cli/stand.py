@@ -2,26 +2,28 @@
 
 from __future__ import annotations
 
-from drake_cpg.cli import common
+from drake_cpg.cli import common, scenario
+
+SHORTHANDS = (scenario.DURATION, *scenario.WORLD, scenario.seed("world.terrain.seed"))
 
 
 def add_parser(sub) -> None:
     p = sub.add_parser("stand", help="keep NAO standing (LLJ PID), report sensors and falls",
-                       description="Simulate NAO standing under the joint PID layer. "
+                       description="Simulate NAO standing under the joint PID layer. The "
+                       "scenario: --scenario-file, --scenario-name, --scenario-text, then the "
+                       "short flags, each a shorthand for the scenario keys in brackets. "
                        "Exit 2 on bad input.")
-    common.add_world_args(p)
+    scenario.add_scenario_args(p, "StandScenario", SHORTHANDS)
     common.add_output_args(p)
     p.set_defaults(func=run)
 
 
 def scenario_from_args(args):
     from drake_cpg.apps.stand import StandScenario
-    from drake_cpg.io import load_yaml_typed
 
-    scenario = load_yaml_typed(args.config, StandScenario) if args.config else StandScenario()
-    common.apply_world_args(args, scenario)
-    scenario.validate()
-    return scenario
+    stand = scenario.load_from_args(args, StandScenario, SHORTHANDS)
+    stand.validate()
+    return stand
 
 
 def run(args) -> int:

@@ -2,14 +2,15 @@
 
 from pathlib import Path
 
+from drake_cpg.cli import scenario
+
 
 def add_parser(sub) -> None:
     p = sub.add_parser("teach", help="learn the walking CPG networks from the teacher gait",
                        description="Plan the teacher gaits (straight and a left arc), replay "
                        "them, and learn one gait period of their joint trajectories with the "
                        "two-stage algorithm. Without --out, rewrites the packaged default.")
-    p.add_argument("--config", metavar="FILE.yaml", help="TeachConfig YAML (gait, turn radius, "
-                   "learning)")
+    scenario.add_scenario_args(p, "TeachConfig (gait, turn radius, learning)")
     p.add_argument("--out", metavar="NET.yaml", help="network file to write "
                    "(default: the packaged default CPG)")
     p.add_argument("--plot", metavar="OUT.png", help="teaching vs regenerated trajectories")
@@ -21,11 +22,10 @@ def run(args) -> int:
     from drake_cpg.apps.teach import TeachConfig, teach
     from drake_cpg.cli.common import check_output_path, print_summary
     from drake_cpg.cpg import persistence
-    from drake_cpg.io import load_yaml_typed
 
     check_output_path(args.plot, ".png", "--plot")
     check_output_path(args.out, ".yaml", "--out")
-    config = load_yaml_typed(args.config, TeachConfig) if args.config else TeachConfig()
+    config = scenario.load_from_args(args, TeachConfig)
     result = teach(config)
     out = Path(args.out) if args.out else persistence.default_network_path()
     persistence.save(result.network, out)

@@ -1,12 +1,31 @@
 """`drake-cpg train`: learn the MLR's policy from walking rollouts (drake_cpg.apps.train)."""
 
-from drake_cpg.cli import common
+from drake_cpg.cli import common, scenario
+from drake_cpg.cli.scenario import Shorthand
 from drake_cpg.errors import InputError
 
-# Flag (argparse dest) → TrainConfig field.
-TRAIN_FLAGS = {"speed": "speed", "learner": "learner", "iterations": "iterations",
-               "rollouts_per_iteration": "rollouts_per_iteration", "init": "init",
-               "seed": "seed", "episode_s": "episode.simulation_duration"}
+SHORTHANDS = (
+    Shorthand("--curvatures", ("curvatures",), "path curvatures to train on, 1/m, + left "
+              "(default 0,0.5,1)", {"metavar": "K,K,..."},
+              lambda text: {"curvatures": scenario.number_list("--curvatures", text)}),
+    Shorthand("--speed", ("speed",), "commanded speed, m/s", {"type": float, "metavar": "V"}),
+    Shorthand("--learner", ("learner",), "pg (default) or cmaes", {}),
+    Shorthand("--iterations", ("iterations",), "learner iterations",
+              {"type": int, "metavar": "N"}),
+    Shorthand("--rollouts-per-iteration", ("rollouts_per_iteration",), "candidates per knot "
+              "and iteration", {"type": int, "metavar": "K"}),
+    Shorthand("--episode-s", ("episode.simulation_duration",), "length of a rollout, s",
+              {"type": float, "metavar": "T"}),
+    Shorthand("--learn", ("learned",), "policy entries to learn (default turn,heading_gain,"
+              "step_amplitude,frequency_scale,lateral_sway,torso_pitch)",
+              {"metavar": "NAME,NAME,..."},
+              lambda text: {"learned": [n.strip() for n in text.split(",") if n.strip()]}),
+    Shorthand("--init", ("init",), "the MLR to start from (default: the hand-designed one)",
+              {"metavar": "default|straight|FILE"}),
+    scenario.seed("seed", "episode.world.terrain.seed", "episode.sensor_noise.seed",
+                  "episode.hldu.seed"),
+    *scenario.prefixed("episode.", scenario.WORLD),
+)
 
 
 def add_parser(sub) -> None:
@@ -15,27 +34,15 @@ def add_parser(sub) -> None:
         description="Learn the MLR's knot policies from walking rollouts (docs/mlr.md). After "
         "every iteration DIR gets checkpoint.yaml, policy.yaml (the best MLR so far: walk it "
         "with `drake-cpg walk --policy DIR/policy.yaml`) and learning_curve.png. Exit 2 on "
-        "bad input.")
-    p.add_argument("--curvatures", metavar="K,K,...",
-                   help="path curvatures to train on, 1/m, + left (default 0,0.5,1)")
-    p.add_argument("--speed", type=float, metavar="V", help="commanded speed, m/s")
-    p.add_argument("--learner", help="pg (default) or cmaes")
-    p.add_argument("--iterations", type=int, metavar="N")
-    p.add_argument("--rollouts-per-iteration", type=int, metavar="K",
-                   help="candidates per knot and iteration")
-    p.add_argument("--episode-s", type=float, metavar="T", help="length of a rollout, s")
-    p.add_argument("--learn", metavar="NAME,NAME,...",
-                   help="policy entries to learn (default turn,heading_gain,step_amplitude,"
-                        "frequency_scale,lateral_sway,torso_pitch)")
-    p.add_argument("--init", metavar="default|straight|FILE",
-                   help="the MLR to start from (default: the hand-designed one)")
+        "bad input. The configuration: --scenario-file, --scenario-name, --scenario-text, "
+        "then the short flags, each a shorthand for the TrainConfig keys in brackets.")
     p.add_argument("--workers", type=int, default=1, metavar="W", help="rollout processes")
     p.add_argument("--executor", default="local", help="local (default) or ray")
     p.add_argument("--address", metavar="HOST:PORT",
                    help="a Ray cluster (default with --executor ray: a local instance)")
     p.add_argument("--timeout", type=float, metavar="S",
                    help="a rollout running longer has hung (default 300)")
-    common.add_world_args(p, duration=False)
+    scenario.add_scenario_args(p, "TrainConfig", SHORTHANDS)
     p.add_argument("--out", required=True, metavar="DIR", help="where the run is written")
     p.add_argument("--resume", action="store_true", help="continue the run in DIR")
     p.add_argument("--json", action="store_true", help="print a JSON summary last")
@@ -44,26 +51,8 @@ def add_parser(sub) -> None:
 
 def config_from_args(args):
     from drake_cpg.apps.train import TrainConfig
-    from drake_cpg.io import load_yaml_typed
 
-    config = load_yaml_typed(args.config, TrainConfig) if args.config else TrainConfig()
-    if args.curvatures is not None:
-        config.curvatures = _numbers("--curvatures", args.curvatures)
-    if args.learn is not None:
-        config.learned = [n.strip() for n in args.learn.split(",") if n.strip()]
-    common.apply_flags(args, config, TRAIN_FLAGS)
-    common.apply_world_args(args, config.episode)
-    return config.validate()
-
-
-def _numbers(flag: str, text: str) -> list[float]:
-    try:
-        values = [float(v) for v in text.split(",") if v.strip()]
-    except ValueError:
-        raise InputError(f"{flag} takes numbers separated by commas, got {text!r}") from None
-    if not values:
-        raise InputError(f"{flag} is empty")
-    return values
+    return scenario.load_from_args(args, TrainConfig, SHORTHANDS).validate()
 
 
 def run(args) -> int:

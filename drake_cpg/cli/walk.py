@@ -1,13 +1,92 @@
 """`drake-cpg walk`: NAO walks a path under the four layers, HLDU → MLR → CPG → LLJ."""
 
-from drake_cpg.cli import common
+from drake_cpg.cli import common, scenario
+from drake_cpg.cli.scenario import Shorthand
 from drake_cpg.errors import InputError
 from drake_cpg.hldu.paths import KINDS, MIN_TURN_RADIUS_M
 
-PATH_FLAGS = {"path": "path.kind", "radius": "path.radius", "turn": "path.turn",
-              "speed": "path.speed", "cpg": "cpg_network", "feedback": "hldu.mode",
-              "camera_record": "camera_record", "imu_noise": "sensor_noise.gyro_radps",
-              "fsr_noise": "sensor_noise.fsr_N", "seed": "sensor_noise.seed"}
+
+def _policy_file(path: str) -> dict:
+    """--policy: a policy vector (written to `policy`) or an MLR parameter file (to `mlr`)."""
+    from drake_cpg.cpg.policy import Policy
+    from drake_cpg.io import load_yaml_typed
+    from drake_cpg.mlr.system import MlrParams
+
+    key, schema = ("mlr", MlrParams) if _is_mlr_file(path) else ("policy", Policy)
+    return {key: _as_yaml_data(load_yaml_typed(path, schema))}
+
+
+def _as_yaml_data(value):
+    """A dataclass as the plain YAML data it dumps to (every field)."""
+    from pydrake.common.yaml import yaml_dump_typed, yaml_load
+
+    return yaml_load(data=yaml_dump_typed(value))
+
+
+def _settings(items: list[str]) -> dict:
+    """--set NAME=VALUE ...: policy entries (checked by name and bounds)."""
+    from drake_cpg.cpg.policy import Policy
+
+    policy = Policy().with_settings(items)
+    return {f"policy.{name}": getattr(policy, name)
+            for name in (item.partition("=")[0].strip() for item in items)}
+
+
+def _camera_size(text: str) -> dict:
+    width, _, height = text.lower().partition("x")
+    try:
+        return {"hldu.camera.width": int(width), "hldu.camera.height": int(height)}
+    except ValueError:
+        raise InputError(f"--camera-size takes WIDTHxHEIGHT in pixels, got {text!r}") from None
+
+
+def _waypoints(path: str) -> dict:
+    from drake_cpg.hldu.paths import load_waypoints
+
+    return {"path.waypoints": load_waypoints(path).tolist()}
+
+
+SHORTHANDS = (
+    scenario.DURATION, *scenario.WORLD,
+    scenario.seed("world.terrain.seed", "sensor_noise.seed", "hldu.seed"),
+    Shorthand("--path", ("path.kind",), "commanded path (default straight)",
+              {"choices": KINDS}),
+    Shorthand("--waypoints", ("path.waypoints",), "spline waypoints, m: `waypoints: [[0, 0], "
+              "[x, y], ...]` (docs/hldu.md)", {"metavar": "FILE.yaml"}, _waypoints),
+    Shorthand("--radius", ("path.radius",), f"arc or s-curve radius, m (> 0; s-curve >= "
+              f"{MIN_TURN_RADIUS_M:g})", {"type": float, "metavar": "R"}),
+    Shorthand("--turn", ("path.turn",), "arc direction, an s-curve's first turn (default "
+              "left)", {"choices": ("left", "right")}),
+    Shorthand("--speed", ("path.speed",), "commanded speed, m/s (payoff)",
+              {"type": float, "metavar": "V"}),
+    Shorthand("--policy", ("policy", "mlr"), "a policy vector (drake_cpg.cpg.policy: the "
+              "hand-designed MLR is built around it), or an MLR parameter file (`curvatures:` "
+              "and `policies:`, as `drake-cpg train` writes DIR/policy.yaml)",
+              {"metavar": "FILE.yaml"}, _policy_file),
+    Shorthand("--set", ("policy.NAME",), "set one policy parameter (repeatable)",
+              {"action": "append", "default": [], "metavar": "NAME=VALUE"}, _settings),
+    Shorthand("--feedback-pathways", ("feedback_pathways",), "gyro and foot-pressure "
+              "feedback into the CPG and its balance reflexes (default on)",
+              {"choices": ("on", "off")}, lambda v: {"feedback_pathways": v == "on"}),
+    Shorthand("--imu-noise", ("sensor_noise.gyro_radps",), "white noise on the gyro, rad/s "
+              "(standard deviation, fresh every sensor period)",
+              {"type": float, "metavar": "SIGMA"}),
+    Shorthand("--fsr-noise", ("sensor_noise.fsr_N",), "white noise on each FSR, N",
+              {"type": float, "metavar": "SIGMA"}),
+    Shorthand("--sensor-delay-ms", ("sensor_noise.delay_s",), "delay of the IMU and FSR "
+              "readings, ms (whole plant steps)", {"type": float, "metavar": "D"},
+              lambda ms: {"sensor_noise.delay_s": ms / 1000.0}),
+    Shorthand("--cpg", ("cpg_network",), "learned CPG network set (default: the packaged one)",
+              {"metavar": "NET.yaml"}),
+    Shorthand("--feedback", ("hldu.mode",), "where the HLDU sees the robot relative to the "
+              "path: the plant's pose (default) or NAO's own camera",
+              {"choices": ("ground-truth", "vision")}),
+    Shorthand("--camera-size", ("hldu.camera.width", "hldu.camera.height"), "camera "
+              "resolution, px (default 160x120)", {"metavar": "WxH"}, _camera_size),
+    Shorthand("--camera-record", ("camera_record",), "write what the camera saw, the "
+              "detected strip drawn on it, as PNG frames (with --feedback vision)",
+              {"metavar": "DIR"}),
+)
 
 
 def add_parser(sub) -> None:
@@ -15,41 +94,11 @@ def add_parser(sub) -> None:
                        description="Simulate NAO walking a path laid on the ground: the HLDU "
                        "steers (from the plant's pose, or from NAO's camera), the MLR maps its "
                        "command to the policy, the CPG layer generates the joint targets, the "
-                       "LLJ tracks them; every sensor is fed back. Exit 2 on bad input.")
-    common.add_world_args(p)
-    p.add_argument("--path", choices=KINDS, help="commanded path (default straight)")
-    p.add_argument("--waypoints", metavar="FILE.yaml", help="spline waypoints, m: "
-                   "`waypoints: [[0, 0], [x, y], ...]` (docs/hldu.md)")
-    p.add_argument("--radius", type=float, metavar="R",
-                   help=f"arc or s-curve radius, m (> 0; s-curve >= {MIN_TURN_RADIUS_M:g})")
-    p.add_argument("--turn", choices=("left", "right"),
-                   help="arc direction, an s-curve's first turn (default left)")
-    p.add_argument("--speed", type=float, metavar="V", help="commanded speed, m/s (payoff)")
-    p.add_argument("--policy", metavar="FILE.yaml",
-                   help="a policy vector (drake_cpg.cpg.policy: the hand-designed MLR is built "
-                        "around it), or an MLR parameter file (`curvatures:` and `policies:`, "
-                        "as `drake-cpg train` writes DIR/policy.yaml)")
-    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="set one policy parameter (repeatable)")
-    p.add_argument("--feedback-pathways", choices=("on", "off"),
-                   help="gyro and foot-pressure feedback into the CPG and its balance "
-                        "reflexes (default on)")
-    p.add_argument("--imu-noise", type=float, metavar="SIGMA",
-                   help="white noise on the gyro, rad/s (standard deviation, fresh every "
-                        "sensor period)")
-    p.add_argument("--fsr-noise", type=float, metavar="SIGMA",
-                   help="white noise on each FSR, N")
-    p.add_argument("--sensor-delay-ms", type=float, metavar="D",
-                   help="delay of the IMU and FSR readings, ms (whole plant steps)")
-    p.add_argument("--cpg", metavar="NET.yaml", help="learned CPG network set "
-                   "(default: the packaged one)")
-    p.add_argument("--feedback", choices=("ground-truth", "vision"),
-                   help="where the HLDU sees the robot relative to the path: the plant's pose "
-                        "(default) or NAO's own camera")
-    p.add_argument("--camera-size", metavar="WxH", help="camera resolution, px (default "
-                   "160x120)")
-    p.add_argument("--camera-record", metavar="DIR", help="write what the camera saw, the "
-                   "detected strip drawn on it, as PNG frames (with --feedback vision)")
+                       "LLJ tracks them; every sensor is fed back. The scenario: "
+                       "--scenario-file, --scenario-name, --scenario-text, then the short "
+                       "flags, each a shorthand for the scenario keys in brackets. Exit 2 on "
+                       "bad input.")
+    scenario.add_scenario_args(p, "WalkScenario", SHORTHANDS)
     p.add_argument("--diagram", metavar="OUT.svg", help="write a picture of the walking "
                    "diagram (Graphviz) and exit")
     common.add_output_args(p)
@@ -58,37 +107,12 @@ def add_parser(sub) -> None:
 
 def scenario_from_args(args):
     from drake_cpg.apps.walk import WalkScenario
-    from drake_cpg.cpg.policy import Policy
-    from drake_cpg.io import load_yaml_typed
-    from drake_cpg.mlr.system import MlrParams
 
-    scenario = load_yaml_typed(args.config, WalkScenario) if args.config else WalkScenario()
-    common.apply_world_args(args, scenario)
-    common.apply_flags(args, scenario, PATH_FLAGS)
-    if args.waypoints:
-        from drake_cpg.hldu.paths import load_waypoints
-
-        scenario.path.waypoints = load_waypoints(args.waypoints).tolist()
-    if args.policy and _is_mlr_file(args.policy):
-        if args.set:
-            raise InputError("--set changes a policy vector, not an MLR parameter file")
-        scenario.mlr = load_yaml_typed(args.policy, MlrParams)
-    elif args.policy:
-        scenario.policy = load_yaml_typed(args.policy, Policy)
-    scenario.policy = scenario.policy.with_settings(args.set)
-    if args.sensor_delay_ms is not None:
-        scenario.sensor_noise.delay_s = args.sensor_delay_ms / 1000.0
-    if args.feedback_pathways is not None:
-        scenario.feedback_pathways = args.feedback_pathways == "on"
-    if args.camera_size is not None:
-        width, _, height = args.camera_size.lower().partition("x")
-        try:
-            scenario.hldu.camera.width, scenario.hldu.camera.height = int(width), int(height)
-        except ValueError:
-            raise InputError(f"--camera-size takes WIDTHxHEIGHT in pixels, got "
-                             f"{args.camera_size!r}") from None
-    scenario.validate()
-    return scenario
+    if args.set and args.policy and _is_mlr_file(args.policy):
+        raise InputError("--set changes a policy vector, not an MLR parameter file")
+    walk = scenario.load_from_args(args, WalkScenario, SHORTHANDS)
+    walk.validate()
+    return walk
 
 
 def _is_mlr_file(path: str) -> bool:
