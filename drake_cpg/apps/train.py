@@ -92,8 +92,7 @@ class TrainConfig:
     # heading gain 0 at every knot: it walks straight whatever the path), or an MlrParams file.
     init: str = "default"
     seed: int = 0  # of the learners
-    # c: payoff lost per unit of max_velocity_ratio above 1. At 1, marching nearly in place
-    # on a 1 m arc scored what walking it did (measured): 0.5 keeps walking the better.
+    # c: payoff lost per unit of max_velocity_ratio above 1 (the value: docs/mlr.md, Training).
     velocity_penalty: float = 0.5
     # One rollout: its world, duration, payoff (its path and MLR come from training).
     episode: WalkScenario = field(default_factory=_rollout_scenario)

@@ -64,8 +64,7 @@ from drake_cpg.nao.sensors import UNLOADED_N, fsr_positions
 class BalanceConfig:
     """Gains and time constants of the balance reflexes (module docstring)."""
 
-    # k_s: 1 turns the ankles by the whole tilt. Down −6° (20 s walks) NAO fell at 1.5 s with
-    # 1, not with 0.8; without the sway reflex −5° fell after 12 s at 1, after 17 s at 0.9.
+    # k_s: 1 turns the ankles by the whole tilt (the value: docs/walking.md, Balance reflexes).
     slope_gain: float = 0.8
     # k_s on a toes-up tilt (walking uphill): there the body must lean into the slope.
     uphill_gain: float = 0.5
@@ -76,10 +75,9 @@ class BalanceConfig:
     # A foot is flat when each of its FSRs carries at least this fraction of the foot's mean.
     flat_fraction: float = 0.1
     # k_l: 1 turns a lifted foot by the whole departure of the torso's attitude from its
-    # reference. At 1.5 the walk took 2 N·s pushes forward and 5 mm rough ground (20 s, three
-    # seeds), at 1 it did not, and at 2 it fell on the rough ground.
+    # reference (the value: docs/walking.md, Balance reflexes).
     swing_level_gain: float = 1.5
-    attitude_time_constant_s: float = 2.0  # τ_a of that reference (at 1 s: 5 mm ground fell)
+    attitude_time_constant_s: float = 2.0  # τ_a of that reference, s
     limit_rad: float = 0.2  # each correction at most, rad (≈ 11°)
 
     def validate(self) -> None:

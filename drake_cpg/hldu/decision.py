@@ -55,9 +55,8 @@ class HlduConfig:
     mode: str = "ground-truth"  # "ground-truth" or "vision"
     lateral_gain: float = 4.0  # k_y, 1/m²
     heading_gain: float = 3.0  # k_ψ, 1/m
-    # Where κ_ahead is read, m ahead of the closest point. 0: reading it 0.2 m ahead made the
-    # walk cut the S-curve's and the spline's bends (20 s walks, ground truth: 4.8 and 7.6 cm
-    # lateral RMSE at 0.2 m against 1.5 and 1.9 cm at 0; arcs alike).
+    # Where κ_ahead is read, m ahead of the closest point (why 0: docs/hldu.md, Memory and
+    # odometry).
     lookahead_m: float = 0.0
     period_s: float = 0.01  # steering update, s (NAO's 100 Hz motion cycle)
     # Ground-truth perception noise (standard deviations), seeded.

@@ -51,10 +51,8 @@ class VisionConfig:
     min_extent_m: float = 0.3  # diagonal of the fitted points' bounding box at least, m
     max_range_m: float = 2.0  # ground points further from the robot are ignored, m
     outlier_m: float = 0.05  # refit without points further than this off the first fit, m
-    # A ground point's weight falls as a Gaussian of this width (m). 20 s vision walks: 0.2 m
-    # smoothed the spline's curvature peaks (2.3 1/m) to 1.7 and the walk left the 5 cm band
-    # (6.0 cm lateral RMSE); 0.12 m: 4.2 cm, the heading estimates within 1.1-1.3° RMS on the
-    # R = 1 m arc and the S-curve; 0.1 m: 3.6 cm, but 2.4° on the arc.
+    # A ground point's weight falls as a Gaussian of this width (m); the value: docs/hldu.md,
+    # Memory and odometry.
     weight_radius_m: float = 0.12
     memory_s: float = 3.0  # the frames remembered (0: each frame alone), s
     memory_points: int = 40  # kept of each frame's centre points

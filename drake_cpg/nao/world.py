@@ -70,7 +70,7 @@ class ContactConfig:
     # carries ≈ 6.5 N: 13 µm of penetration (the plates' corners stand 1 mm clear).
     point_stiffness: float = 5e5
     # Dissipation (s): SAP's linear Kelvin–Voigt damping is relaxation_time × stiffness. Chosen
-    # by measurement (docs/nao-model.md): the open-loop teacher gait falls at 0.02 s.
+    # by measurement (docs/nao-model.md, Contact compliance).
     relaxation_time: float = 0.05
     # Hunt & Crossley dissipation (s/m), used by the "similar" and "lagged" approximations
     # only (SAP uses relaxation_time); Drake's default, not validated here.
