@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 OUT    ?= out
 
-.PHONY: venv demo test test-all bench report diagram reference lint clean
+.PHONY: venv demo test test-all bench report diagram reference lint layers clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -46,7 +46,11 @@ reference: venv
 	$(VENV)/bin/drake-cpg reference --out docs/configuration.md
 
 lint: venv
-	$(VENV)/bin/ruff check drake_cpg tests examples
+	$(VENV)/bin/ruff check drake_cpg tests examples tools
+
+# The layering rule of docs/architecture.md (a package imports only what sits below it).
+layers:
+	$(PYTHON) tools/check_layers.py
 
 clean:
 	rm -rf $(VENV) $(OUT) build *.egg-info
