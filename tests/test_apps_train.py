@@ -26,7 +26,7 @@ from drake_cpg.mlr.mapping import GaitFigures
 from drake_cpg.mlr.system import MlrParams
 
 ROOT = Path(__file__).resolve().parents[1]
-TINY = ["--curvatures", "0,-1,1", "--iterations", "3", "--rollouts-per-iteration", "2",
+TINY = ["--curvatures", "0,-1,1", "--iterations", "2", "--rollouts-per-iteration", "3",
         "--episode-s", "1.0"]
 
 
@@ -39,7 +39,7 @@ def test_tiny_training_writes_its_outputs_and_walks(tmp_path, capsys):
     out = tmp_path / "run"
     assert main(["train", *TINY, "--out", str(out), "--json"]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
-    # Knot 0: 2 candidates; knot 1: 2 candidates on +1 and −1; 3 iterations.
+    # Knot 0: 3 candidates; knot 1: 3 candidates on +1 and −1; 2 iterations.
     assert summary["rollouts"] == 18 and summary["learner"] == "pg"
     assert set(summary["curvatures"]) == {"0.0", "-1.0", "1.0"}
     for evaluation in summary["curvatures"]["1.0"].values():
@@ -48,7 +48,18 @@ def test_tiny_training_writes_its_outputs_and_walks(tmp_path, capsys):
     mlr = load_yaml_typed(out / "policy.yaml", MlrParams).validate()
     assert mlr.curvatures == [0.0, 0.5, 1.0, 2.0]
     state = yaml.safe_load((out / "checkpoint.yaml").read_text())
-    assert state["iteration"] == 3 and len(state["records"]) == 18
+    assert state["iteration"] == 2 and len(state["records"]) == 18
+    # The learners moved: each trained knot's policy (PG's candidate 0) changed between
+    # iterations; a learner that never steps would walk its start policy every time.
+    for knot in (0.0, 1.0):
+        walked = {r["iteration"]: r["entries"] for r in state["records"]
+                  if r["knot"] == knot and r["candidate"] == 0}
+        assert len(walked) == 2 and walked[1] != walked[0], knot
+    # policy.yaml is the best MLR of the records training kept.
+    config = TrainConfig(curvatures=[0.0, -1.0, 1.0], iterations=2, rollouts_per_iteration=3)
+    config.episode.simulation_duration = 1.0
+    training = Training(config, initial_mlr(config, GaitFigures.of(load_network())), state)
+    assert training.best_mlr() == mlr
     assert main(["walk", "--policy", str(out / "policy.yaml"), "--duration", "0.3",
                  "--path", "arc", "--radius", "1.0"]) == 0
 
@@ -72,7 +83,8 @@ def _result(total):
 
 
 def test_the_trained_mlr_keeps_a_knots_initial_policy_unless_a_candidate_beat_it():
-    config = TrainConfig(curvatures=[0.0, 1.0, -1.0], rollouts_per_iteration=2).validate()
+    config = TrainConfig(curvatures=[0.0, 1.0, -1.0], learner="cmaes",
+                         rollouts_per_iteration=2).validate()
     init = initial_mlr(config, GaitFigures.of(load_network()))
     training = Training(config, init)
     training.evaluations["initial"] = {"0.0": terms(_result(0.6), 0.5),
@@ -107,7 +119,7 @@ def test_a_killed_run_resumes_to_the_same_policy_and_payoff(tmp_path):
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     state = yaml.safe_load((run / "checkpoint.yaml").read_text())
-    assert state["iteration"] < 3  # it did not finish
+    assert state["iteration"] < 2  # it did not finish
     resumed = subprocess.run(_train(run, "--resume"), capture_output=True, text=True, cwd=ROOT,
                              check=True)
     assert (run / "policy.yaml").read_text() == (tmp_path / "whole" / "policy.yaml").read_text()
@@ -135,6 +147,8 @@ def test_another_configuration_or_a_used_dir_is_refused_and_nothing_changes(tmp_
     (["--curvatures", "0,a"], "numbers separated by commas"),
     (["--curvatures", "0,3"], "tighter than the CPG can turn"),
     (["--rollouts-per-iteration", "1"], "rollouts per iteration must be an integer >= 2"),
+    (["--rollouts-per-iteration", "2"], "pg estimates its gradient from at least 2 perturbed"),
+    (["--scenario-text", "{learner_options: {eta: 1}}"], "unknown PgOptions field(s) ['eta']"),
     (["--iterations", "0"], "iterations must be an integer >= 1"),
     (["--learner", "sgd"], "unknown learner 'sgd'"),
     (["--executor", "slurm"], "unknown executor 'slurm'"),

@@ -222,6 +222,9 @@ def test_bad_construction_is_refused_with_one_line():
         # Asked at once: 10**9 candidates would be gigabytes before the first walk.
         ("rollouts (K) must be an integer from 2 to 10000, got 1000000000",
          lambda: make_learner("pg", x0, lo, hi, options={"rollouts": 10**9})),
+        # One perturbed row: every entry's + or − group is empty, the policy never moves.
+        ("rollouts (K) must be >= 3 with evaluate_policy, got 2",
+         lambda: make_learner("pg", x0, lo, hi, options=PgOptions(rollouts=2))),
         ("perturbation must be > 0", lambda: make_learner("pg", x0, lo, hi,
                                                           options={"perturbation": 0.0})),
         ("step must be <= 1", lambda: make_learner("pg", x0, lo, hi, options={"step": 2.0})),

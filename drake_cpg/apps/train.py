@@ -50,7 +50,7 @@ from drake_cpg.io import (
     require_int,
     with_checksum,
 )
-from drake_cpg.mlr.learners import LEARNERS, Learner, make_learner
+from drake_cpg.mlr.learners import Learner, learner_options, make_learner
 from drake_cpg.mlr.mapping import GaitFigures
 from drake_cpg.mlr.system import KNOTS, MAX_CURVATURE, SEARCH_BOX, MlrParams, default_knots
 from drake_cpg.sim.runtime import progress_bar
@@ -107,12 +107,12 @@ class TrainConfig:
                                  f"(|κ| <= {MAX_CURVATURE:g}, radius >= "
                                  f"{1 / MAX_CURVATURE:g} m)")
         require_finite("speed", self.speed, positive=True, hi=2.0)
-        if self.learner not in LEARNERS:
-            raise InputError(f"unknown learner {self.learner!r}; known: {', '.join(LEARNERS)}")
         if "rollouts" in self.learner_options:
             raise InputError("set the learner's rollouts with rollouts_per_iteration")
         require_int("iterations", self.iterations, lo=1)
         require_int("rollouts per iteration", self.rollouts_per_iteration, lo=2)
+        learner_options(self.learner, {**self.learner_options,
+                                       "rollouts": self.rollouts_per_iteration})
         if self.rollouts() > MAX_ROLLOUTS:
             raise InputError(
                 f"{self.iterations} iterations × {self.rollouts_per_iteration} rollouts × "

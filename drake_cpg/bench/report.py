@@ -136,7 +136,7 @@ def policy_learning(out: Path, quick: bool) -> str:
     the same rollouts for both."""
     base = TrainConfig(curvatures=[0.0] if quick else [0.0, 0.5, -0.5, 1.0, -1.0],
                        iterations=2 if quick else 5,
-                       rollouts_per_iteration=2 if quick else 8)
+                       rollouts_per_iteration=3 if quick else 8)
     base.episode.simulation_duration = 1.0 if quick else 10.0
     rows = []
     for learner in ("pg", "cmaes"):

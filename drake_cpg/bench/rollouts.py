@@ -183,7 +183,7 @@ def learning_section(quick: bool) -> Section:
     and 300 rollouts, and the wall time per rollout on 2 workers."""
     config = TrainConfig(iterations=13)
     if quick:
-        config = TrainConfig(curvatures=[0.0], iterations=2, rollouts_per_iteration=2)
+        config = TrainConfig(curvatures=[0.0], iterations=2, rollouts_per_iteration=3)
         config.episode.simulation_duration = 1.0
     gait = GaitFigures.of(load_network(config.episode.cpg_network))
     runs = {}

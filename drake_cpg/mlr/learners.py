@@ -70,6 +70,13 @@ class PgOptions:
             raise InputError(f"evaluate_policy must be true or false, got "
                              f"{self.evaluate_policy!r}")
         self.evaluate_policy = bool(self.evaluate_policy)
+        # An entry moves only when some perturbed row raised it and another lowered it: with
+        # one perturbed row every estimate is 0 and the policy never moves.
+        if self.rollouts - self.evaluate_policy < 2:
+            raise InputError(f"pg estimates its gradient from at least 2 perturbed candidates: "
+                             f"rollouts (K) must be >= {2 + self.evaluate_policy} "
+                             f"{'with' if self.evaluate_policy else 'without'} evaluate_policy, "
+                             f"got {self.rollouts}")
         return self
 
 
@@ -412,6 +419,14 @@ class Cmaes(Learner):
 
 
 LEARNERS: dict[str, type[Learner]] = {"pg": PolicyGradient, "cmaes": Cmaes}
+
+
+def learner_options(name: str, options=None):
+    """A learner's options (its dataclass, a dict of its fields, or None), checked: what
+    make_learner would refuse, refused before any rollout."""
+    if name not in LEARNERS:
+        raise InputError(f"unknown learner {name!r}; known: {', '.join(LEARNERS)}")
+    return LEARNERS[name]._options(options)
 
 
 def make_learner(name: str, x0, lower, upper, seed: int = 0, options=None,
