@@ -147,15 +147,6 @@ def test_example_stand_runs():
     assert sum(out["foot_forces_N"]) == pytest.approx(5.30535 * 9.81, rel=0.03)
 
 
-def test_bench_quick_writes_markdown(tmp_path, capsys):
-    md = tmp_path / "b.md"
-    assert main(["bench", "--quick", "--only", "nao", "--out", str(md), "--json"]) == 0
-    figures = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
-    assert figures["bare_plant_standing_realtime_factor_1ms"] > 0
-    text = md.read_text()
-    assert "# Benchmarks" in text and "bare plant" in text
-
-
 def test_unwritable_output_is_one_line_exit_2(capsys):
     assert main(["stand", "--duration", "0.1", "--plot", "/proc/no_such_dir/x.png"]) == 2
     err = capsys.readouterr().err.strip()

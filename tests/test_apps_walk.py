@@ -62,15 +62,20 @@ def test_same_walk_twice_is_identical():
         np.testing.assert_array_equal(a.logs[name], b.logs[name])
 
 
-def test_walk_cli_json_and_plot(tmp_path, capsys):
+def test_the_cli_walks_the_scenario_its_flags_describe(tmp_path, capsys):
+    # The CLI's summary must be run_walk's on the scenario the flags stand for: a flag lost or
+    # written to another field, or a summary printed from another run, differs here.
     png = tmp_path / "w.png"
     assert main(["walk", "--duration", "1.0", "--path", "arc", "--radius", "1.0", "--json",
                  "--plot", str(png), "--set", "gyro_roll_gain=0.1"]) == 0
     out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
-    for key in ("fell", "distance_m", "forward_speed_mps", "final_pose", "lateral_rmse_m",
-                "fitted_radius_m", "payoff", "realtime_factor"):
-        assert key in out
-    assert len(out["final_pose"]) == 3
+    scenario = WalkScenario(path=PathSpec(kind="arc", radius=1.0), simulation_duration=1.0,
+                            policy=Policy(gyro_roll_gain=0.1))
+    expected = json.loads(json.dumps(run_walk(scenario).summary))  # tuples as lists
+    out.pop("realtime_factor"), expected.pop("realtime_factor")  # wall time
+    assert out == {k: (None if isinstance(v, float) and not np.isfinite(v) else v)
+                   for k, v in expected.items()}
+    assert out["policy"]["gyro_roll_gain"] == 0.1 and out["duration_s"] == 1.0
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 

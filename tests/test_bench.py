@@ -1,8 +1,7 @@
 """The CPG section of `make bench`, in its quick form."""
 
+import json
 import math
-
-import numpy as np
 
 from drake_cpg.bench.cpg import sections
 
@@ -17,26 +16,35 @@ def test_quick_sections_have_rows_and_figures():
     assert "| sine |" in comparison.markdown()
 
 
-def test_the_learning_section_reads_each_learners_curve_at_its_rollouts():
-    """PG and CMA-ES side by side: each row is the trained MLR's objective after that many
-    rollouts (as read from the right iteration of its curve), which can only grow: the best
-    so far."""
-    from drake_cpg.bench.rollouts import learning_section
+def test_the_learning_section_reads_each_curve_after_its_rollouts():
+    """The PG and CMA-ES rows are each learner's curve (one value after each iteration) read
+    after about 100, 200, 300 rollouts: the value after the iteration that ends there, not the
+    next one's, marks rounded to whole iterations and held within the run."""
+    from drake_cpg.bench.rollouts import curve_at
 
-    section = learning_section(quick=True)
-    assert [row[0] for row in section.rows[:2]] == ["2", "4"]
-    for learner in ("pg", "cmaes"):
-        after = [section.figures[f"{learner}_objective_after_{n}"] for n in (2, 4)]
-        assert np.isfinite(after).all() and after[1] >= after[0]
+    curve = [0.5, 0.6, 0.9]  # after 6, 12 and 18 rollouts
+    assert curve_at(curve, 6, (6, 12, 18)) == {6: 0.5, 12: 0.6, 18: 0.9}
+    assert curve_at(curve, 6, (7, 11, 100)) == {6: 0.5, 12: 0.6, 18: 0.9}
+    assert curve_at(curve, 6, (1, 2)) == {6: 0.5}  # at least one iteration
 
 
-def test_layer_cost_section_runs_every_kernel_and_entry_point():
+def test_layer_cost_section_times_every_kernel_of_the_layer():
     # `make bench` calls the kernels with hand-built arguments: a signature change that the
-    # layer's own tests do not see would break the bench only.
-    from drake_cpg.bench.walk import layer_cost_section
+    # layer's own tests do not see would break the bench only (the call raises here), and a
+    # kernel added to the layer must be timed too.
+    import importlib
 
+    from drake_cpg.bench.walk import layer_cost_section
+    from drake_cpg.cpg.compiled import Kernel
+    from drake_cpg.cpg.layer import layer_rhs_kernel
+
+    home = layer_rhs_kernel.python.__module__  # the module of the layer's kernels
+    kernels = {name for name, value in vars(importlib.import_module(home)).items()
+               if isinstance(value, Kernel) and value.python.__module__ == home}
     section = layer_cost_section(quick=True)
-    assert len(section.rows) == 8 and all(float(row[1]) > 0 for row in section.rows)
+    timed = {name for row in section.rows for name in kernels if f"({name})" in row[0]}
+    assert kernels and timed == kernels
+    assert sum("through Drake" in row[0] for row in section.rows) == 4  # 2 per layer kind
 
 
 def test_a_partial_bench_keeps_the_sections_it_did_not_measure():
@@ -98,9 +106,27 @@ def test_the_robustness_ladders_climb_in_worker_processes():
 
 def test_vision_section_reads_the_camera_counters():
     # The section reads the walk summary's vision counters by name: a renamed counter would
-    # break `make bench` only. Rendering is what vision adds, so it must cost wall time.
+    # break `make bench` only (a KeyError here); what they cost is the benchmark's to say.
     from drake_cpg.bench.walk import vision_section
 
-    f = vision_section(1.0).figures
+    section = vision_section(1.0)
+    f = section.figures
     assert f["vision_render_ms_per_frame"] > 0 and f["vision_processing_ms_per_frame"] > 0
-    assert f["walk_vision_realtime_factor"] < f["walk_ground_truth_realtime_factor"]
+    assert section.rows[1][2] == f"{f['vision_render_ms_per_frame']:.1f}"
+
+
+def test_bench_cli_writes_the_figures_it_prints(tmp_path, capsys):
+    # `bench --only nao --json`: the markdown table must carry the very figures the JSON
+    # line reports, row by time step (a table built from other numbers, or rows swapped).
+    from drake_cpg.cli import main
+
+    md = tmp_path / "b.md"
+    assert main(["bench", "--quick", "--only", "nao", "--out", str(md), "--json"]) == 0
+    figures = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    rows = [line.split(" | ") for line in md.read_text().splitlines()
+            if line.startswith("| 1 ms") or line.startswith("| 2 ms")]
+    assert [r[0] for r in rows] == ["| 1 ms", "| 2 ms"]
+    for row, key in zip(rows, ("1ms", "2ms"), strict=True):
+        bare = figures[f"bare_plant_standing_realtime_factor_{key}"]
+        full = figures[f"stand_realtime_factor_{key}"]
+        assert row[1:] == [f"{bare:.2f}×", f"{full:.2f}×", f"{bare / full:.2f} |"]

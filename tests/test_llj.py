@@ -10,7 +10,7 @@ from pydrake.systems.primitives import Linearize
 from drake_cpg.apps.stand import StandScenario
 from drake_cpg.errors import InputError
 from drake_cpg.llj.builders import MakeJointLoopDiagram, joint_loop_equilibrium
-from drake_cpg.llj.pid import JointPid, LljConfig, PidGains, pid_torque
+from drake_cpg.llj.pid import JointPid, LljConfig, PidGains
 from drake_cpg.nao.joints import MOTORS
 from drake_cpg.nao.world import motor_stand_pose
 
@@ -36,12 +36,20 @@ def test_bad_gains_are_refused(cfg, message):
         cfg.validate()
 
 
-def test_pid_torque_and_saturation():
-    u, u_sat = pid_torque(np.array([0.1, -1.0]), np.array([1.0, 0.0]), np.array([0.2, 0.0]),
-                          kp=np.array([10.0, 10.0]), kd=np.array([0.5, 0.5]),
-                          tau_max=np.array([3.0, 3.0]))
-    assert u == pytest.approx([1.0 + 0.5 + 0.2, -10.0])
-    assert u_sat == pytest.approx([1.7, -3.0])
+def test_each_motor_gets_its_own_gains_limit_and_anti_windup():
+    # Two motors with different gains and limits, one within its limit, one saturated below:
+    # a gain or a limit handed to the other motor, a swapped kp and kd, or a saturation of the
+    # wrong sign in the diagram's sparse matrices changes one of these numbers.
+    pid = JointPid(kp=[10.0, 20.0], kd=[0.5, 1.0], ki=[5.0, 7.0], effort_limits=[3.0, 2.5],
+                   mode="explicit", anti_windup_rate=20.0)
+    ctx = pid.CreateDefaultContext()
+    pid.desired_state_input.FixValue(ctx, [0.3, -0.5, 1.0, 0.0])  # q_d (2), v_d (2)
+    pid.estimated_state_input.FixValue(ctx, [0.2, 0.5, 0.0, 0.5])  # q (2), v (2)
+    pid.set_integral(ctx, [0.2, 0.1])
+    # e = [0.1, −1], ė = [1, −0.5]: u = [1 + 0.5 + 0.2, −20 − 0.5 + 0.1] = [1.7, −20.4]
+    assert pid.control_output.Eval(ctx) == pytest.approx([1.7, -2.5])
+    # ṡ = ki·e + k_aw·(u_sat − u) = [0.5, −7 + 20·(−2.5 + 20.4)]
+    assert pid.EvalTimeDerivatives(ctx).CopyToVector() == pytest.approx([0.5, 351.0])
 
 
 def _single_pid(mode, ki=5.0):

@@ -12,16 +12,22 @@ from drake_cpg.apps.walk import MakeWalkingDiagram, WalkScenario
 from drake_cpg.sim.runtime import add_logs, fixed_step_config
 
 
-@pytest.mark.parametrize("time_step", [1e-3, 2e-3, 5e-3])
-def test_one_integration_step_per_plant_step(time_step):
+@pytest.mark.parametrize("time_step, max_step, steps_per_plant_step", [
+    (1e-3, 0.02, 1), (2e-3, 0.02, 1), (5e-3, 0.02, 1),
+    (2e-3, 5e-4, 4),  # a max step below the plant step is the user's: kept, not raised
+])
+def test_integration_steps_per_plant_step(time_step, max_step, steps_per_plant_step):
     # The continuous CPG layer is the walk's continuous state.
     scenario = WalkScenario(simulation_duration=0.2, cpg_discrete=False)
     scenario.world.plant.time_step = time_step
+    scenario.simulator.max_step_size = max_step
     built = MakeWalkingDiagram(scenario)
     sim = Simulator(built.diagram)
     ApplySimulatorConfig(fixed_step_config(scenario.simulator, time_step), sim)
     sim.AdvanceTo(0.2)
-    assert sim.get_integrator().get_num_steps_taken() == round(0.2 / time_step)
+    assert sim.get_integrator().get_num_steps_taken() == \
+        steps_per_plant_step * round(0.2 / time_step)
+    assert scenario.simulator.max_step_size == max_step  # the scenario's config is not changed
 
 
 def test_the_cost_of_a_run_is_guarded():
@@ -32,12 +38,6 @@ def test_the_cost_of_a_run_is_guarded():
     with pytest.raises(InputError, match="360,000,000 steps, more than the 4,000,000"):
         check_duration(3600.0, 1e-5)
     assert MAX_PLANT_STEPS * 1e-5 == pytest.approx(40.0)  # 40 s at the finest step
-
-
-def test_a_smaller_max_step_is_kept():
-    scenario = WalkScenario()
-    scenario.simulator.max_step_size = 5e-4
-    assert fixed_step_config(scenario.simulator, 2e-3).max_step_size == 5e-4
 
 
 def test_progress_bar_on_stderr_changes_nothing(capsys):

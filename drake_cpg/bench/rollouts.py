@@ -177,6 +177,16 @@ def ray_section(quick: bool) -> Section:
 LEARNING_MARKS = (100, 200, 300)
 
 
+def curve_at(curve: list[float], per_iteration: int, marks) -> dict[int, float]:
+    """A learning curve (one value per iteration, after it) read after about `marks` rollouts:
+    each mark rounded to whole iterations (at least one, at most the curve's), and the value
+    after that many rollouts."""
+    total = len(curve) * per_iteration
+    rollouts = sorted({min(total, max(per_iteration, round(m / per_iteration) * per_iteration))
+                       for m in marks})
+    return {n: curve[n // per_iteration - 1] for n in rollouts}
+
+
 def learning_section(quick: bool) -> Section:
     """PG and CMA-ES from the default MLR with `drake-cpg train`'s defaults: the trained MLR's
     objective (as training measures it: the best candidate per knot) after about 100, 200
@@ -196,17 +206,12 @@ def learning_section(quick: bool) -> Section:
         per_iteration = len(training.records) // training.iteration
         runs[learner] = (summary, training.best_so_far(), per_iteration)
     per_iteration = runs["pg"][2]  # the same for both: K candidates on each curvature
-    total = len(runs["pg"][1]) * per_iteration
-    marks = sorted({min(total, max(per_iteration, round(m / per_iteration) * per_iteration))
-                    for m in ((2, 4) if quick else LEARNING_MARKS)})
+    read = {learner: curve_at(curve, per_iteration, (2, 4) if quick else LEARNING_MARKS)
+            for learner, (_, curve, _) in runs.items()}
     rows, figures = [], {}
-    for n in marks:
-        row = [str(n)]
-        for learner, (_, curve, per_iteration) in runs.items():
-            value = curve[min(n // per_iteration, len(curve)) - 1]
-            row.append(f"{value:.3f}")
-            figures[f"{learner}_objective_after_{n}"] = value
-        rows.append(row)
+    for n in read["pg"]:
+        rows.append([str(n)] + [f"{read[learner][n]:.3f}" for learner in runs])
+        figures.update({f"{learner}_objective_after_{n}": read[learner][n] for learner in runs})
     for learner, (summary, _, _) in runs.items():
         figures[f"{learner}_s_per_rollout"] = summary["wall_s"] / summary["rollouts"]
     initial = runs["pg"][0]["payoff_initial"]

@@ -88,13 +88,6 @@ class LljConfig:
         return self.arms
 
 
-def pid_torque(e, edot, s, kp, kd, tau_max):
-    """Unsaturated and saturated PID torque (N·m) for errors e (rad), ė (rad/s), integral s:
-    the formula the JointPid diagram computes, for tests and analysis."""
-    u = kp * e + kd * edot + s
-    return u, np.minimum(np.maximum(u, -tau_max), tau_max)
-
-
 class JointPid(Diagram):
     """One PID per motor (n motors, MOTORS order on the NAO), built from Drake's C++ primitives
     (Multiplexer, SparseMatrixGain, Saturation, Integrator), so it costs nothing in Python,
