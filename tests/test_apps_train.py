@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from drake_cpg.apps.rollouts import FAILED, Episode, LocalExecutor
+from drake_cpg.apps.rollouts import DEFAULT_TIMEOUT_S, FAILED, Episode, Executor, LocalExecutor
 from drake_cpg.apps.train import TrainConfig, Training, initial_mlr, path_of, terms, train
 from drake_cpg.cli import main
 from drake_cpg.cpg.persistence import load_network
@@ -113,8 +113,7 @@ def test_a_killed_run_resumes_to_the_same_policy_and_payoff(tmp_path):
     run = tmp_path / "killed"
     proc = subprocess.Popen(_train(run), cwd=ROOT, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
-    deadline = time.monotonic() + 120
-    while not (run / "checkpoint.yaml").exists() and time.monotonic() < deadline:
+    while not (run / "checkpoint.yaml").exists() and proc.poll() is None:
         time.sleep(0.05)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
@@ -165,12 +164,15 @@ def test_another_configuration_or_a_used_dir_is_refused_and_nothing_changes(tmp_
     (["--timeout", "1e-9"], "rollout timeout 1e-09 s is outside 1–86400 s"),
     (["--timeout", "1e300"], "rollout timeout 1e+300 s is outside 1–86400 s"),
 ])
-def test_bad_input_is_one_line_exit_2(tmp_path, capsys, args, message):
-    start = time.monotonic()
+def test_bad_input_is_one_line_exit_2(tmp_path, capsys, monkeypatch, args, message):
+    # Refused before any work: no rollout worker is started (they build walking diagrams).
+    def no_worker(self):
+        raise AssertionError("a rollout worker started before the refusal")
+
+    monkeypatch.setattr(Executor, "start", no_worker)
     assert main(["train", *args, "--out", str(tmp_path / "run")]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and message in err, err
-    assert time.monotonic() - start < 12.0
     assert not (tmp_path / "run").exists()
 
 
@@ -201,9 +203,9 @@ def test_ray_runs_the_rollouts_the_local_pool_runs():
     other = initial_mlr(TrainConfig(curvatures=[0.0, 0.8, 1.25]).validate(), gait)
     episodes = [Episode(mlr, path_of(k, 0.2)) for k in (0.0, 1.0, -1.0)] + [
         Episode(other, path_of(k, 0.2)) for k in (0.8, -1.25)]
-    with LocalExecutor(config.episode, 1, 60.0) as local:
+    with LocalExecutor(config.episode, 1, DEFAULT_TIMEOUT_S) as local:
         expected = local.run(episodes)
-    with RayExecutor(config.episode, 2, 60.0) as ray_executor:
+    with RayExecutor(config.episode, 2, DEFAULT_TIMEOUT_S) as ray_executor:
         got = ray_executor.run(episodes)
         listening = _listening(_descendants(os.getpid()) | {os.getpid()})
     for a, b in zip(expected, got, strict=True):
@@ -235,11 +237,11 @@ def test_example_trains_and_walks(tmp_path):
     assert not result["walk"]["fell"] and result["walk"]["fitted_radius_m"] is not None
 
 
-SMALL = ["--iterations", "3", "--rollouts-per-iteration", "2", "--episode-s", "0.5"]
+SMALL = ["--iterations", "3", "--rollouts-per-iteration", "3", "--episode-s", "0.5"]
 
 
 def _small_config() -> TrainConfig:
-    config = TrainConfig(iterations=3, rollouts_per_iteration=2)
+    config = TrainConfig(iterations=3, rollouts_per_iteration=3)
     config.episode.simulation_duration = 0.5
     return config.validate()
 
@@ -250,7 +252,7 @@ class _Scripted(LocalExecutor):
     bytes as they were at that run."""
 
     def __init__(self, first: int, stop: bool, out: Path | None = None):
-        super().__init__(_small_config().episode, 1, 60.0)
+        super().__init__(_small_config().episode, 1, DEFAULT_TIMEOUT_S)
         self.calls, self.first, self.stop, self.out, self.checkpoint = 0, first, stop, out, None
 
     def run(self, episodes):
@@ -270,13 +272,13 @@ def _tree(folder: Path) -> dict:
 
 @pytest.fixture(scope="module")
 def stopped_run(tmp_path_factory):
-    """`train --iterations 3 --rollouts-per-iteration 2 --episode-s 0.5`, stopped in its
-    second iteration (its checkpoint holds iteration 0: 6 records over knots 0, 0.5, 1)."""
+    """`train --iterations 3 --rollouts-per-iteration 3 --episode-s 0.5`, stopped in its
+    second iteration (its checkpoint holds iteration 0: 9 records over knots 0, 0.5, 1)."""
     out = tmp_path_factory.mktemp("stopped") / "run"
     with pytest.raises(KeyboardInterrupt), _Scripted(first=3, stop=True) as executor:
         train(_small_config(), out, executor=executor)
     state = yaml.safe_load((out / "checkpoint.yaml").read_text())
-    assert state["iteration"] == 1 and len(state["records"]) == 6
+    assert state["iteration"] == 1 and len(state["records"]) == 9
     return out
 
 
@@ -306,14 +308,15 @@ def _records_out_of_order(state):
     state["records"][0], state["records"][1] = state["records"][1], state["records"][0]
 
 
-# Each damage seen on main, and what main did: 3 of 6 records deleted, and the learners deleted,
-# resumed with exit 0 into another result (iteration 0 recorded twice); a checkpoint cut
-# mid-record crashed with KeyError 'objective' after rewriting it; `objective: hello`, a
-# TypeError traceback; an empty file was "another training configuration".
+# Each damage seen on main, and what main did: records deleted (3 of 6 there, at K = 2; 3 of 9
+# here), and the learners deleted, resumed with exit 0 into another result (iteration 0
+# recorded twice); a checkpoint cut mid-record crashed with KeyError 'objective' after
+# rewriting it; `objective: hello`, a TypeError traceback; an empty file was "another
+# training configuration".
 @pytest.mark.parametrize("damage, message", [
     (lambda t: t.replace(t[t.index("- iteration: 0", t.index("records:") + 900):
                            t.index("evaluations:")], ""), "does not match its checksum"),
-    (lambda t: _resigned(t, _drop_records), "of 6 rollouts each, make 6 records; it has 3"),
+    (lambda t: _resigned(t, _drop_records), "of 9 rollouts each, make 9 records; it has 3"),
     (lambda t: _resigned(t, _drop_learners), "a checkpoint has the keys"),
     (lambda t: t[:t.index("objective:", t.index("records:") + 2000)], "no checksum line"),
     (lambda t: t.replace("objective: ", "objective: hello #", 1), "does not match"),
@@ -357,7 +360,7 @@ def test_a_valid_checkpoint_resumes_to_the_uninterrupted_run(stopped_run, tmp_pa
     whole = train(_small_config(), tmp_path / "whole")
     assert (run / "policy.yaml").read_bytes() == (tmp_path / "whole" / "policy.yaml").read_bytes()
     assert resumed["payoff_final"] == whole["payoff_final"]
-    assert resumed["rollouts"] == whole["rollouts"] == 3 * 6
+    assert resumed["rollouts"] == whole["rollouts"] == 3 * 9
 
 
 def test_a_run_whose_iteration_all_failed_stops_and_writes_nothing(tmp_path):
@@ -400,7 +403,7 @@ def test_knots_that_are_not_the_defaults_train(tmp_path, capsys):
     # MLR parameters have knots at ..."), and the run still exited 0 with null payoffs.
     out = tmp_path / "run"
     assert main(["train", "--curvatures", "0,0.8,-1.25", "--iterations", "1",
-                 "--rollouts-per-iteration", "2", "--episode-s", "0.5", "--out", str(out),
+                 "--rollouts-per-iteration", "3", "--episode-s", "0.5", "--out", str(out),
                  "--json"]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     payoffs = [summary["payoff_initial"], summary["payoff_final"]] + [
@@ -408,7 +411,7 @@ def test_knots_that_are_not_the_defaults_train(tmp_path, capsys):
         for key in ("objective", "total", "smoothness", "precision", "speed")]
     assert all(isinstance(p, float) and math.isfinite(p) for p in payoffs), summary
     state = yaml.safe_load((out / "checkpoint.yaml").read_text())
-    assert len(state["records"]) == 6 and all(r["error"] is None for r in state["records"])
+    assert len(state["records"]) == 9 and all(r["error"] is None for r in state["records"])
     mlr = load_yaml_typed(out / "policy.yaml", MlrParams).validate()
     assert mlr.curvatures == [0.0, 0.5, 0.8, 1.0, 1.25, 2.0]
 

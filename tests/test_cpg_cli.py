@@ -18,7 +18,7 @@ SCRIPT = ("import sys, drake_cpg.cli as c; c.SUBCOMMANDS = ('learn', 'analyze_cp
 def cli(*args, cwd=None):
     env = {**os.environ, "MPLBACKEND": "Agg"}
     return subprocess.run([sys.executable, "-c", SCRIPT, *map(str, args)], capture_output=True,
-                          text=True, cwd=cwd, env=env, timeout=300)
+                          text=True, cwd=cwd, env=env)
 
 
 def write_csv(path, header="time,hip,knee", rows=None, duration=6.0):

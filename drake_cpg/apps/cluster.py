@@ -15,9 +15,9 @@ import socket
 import sys
 import time
 
-from drake_cpg.apps.rollouts import Episode, Executor, WalkRunner
+from drake_cpg.apps.rollouts import BUILD_TIMEOUT_S, Episode, Executor, WalkRunner
 from drake_cpg.apps.walk import WalkScenario
-from drake_cpg.errors import InputError
+from drake_cpg.errors import InputError, RunError
 from drake_cpg.io import load_yaml_typed
 
 CONNECT_TIMEOUT_S = 5.0
@@ -43,10 +43,19 @@ def check_reachable(address: str) -> None:
         raise InputError(f"no Ray cluster answers at {address}: {e.strerror or e}") from None
 
 
+def _last_line(text: str) -> str:
+    """The last line of a remote traceback (the exception itself), without colour codes."""
+    lines = [line.strip() for line in re.sub(r"\x1b\[[0-9;]*m", "", text).splitlines()]
+    return next((line for line in reversed(lines) if line), "")
+
+
 class _Actor:
     def __init__(self, scenario_yaml: str):
         # pydrake's config objects do not pickle: the scenario travels as YAML.
         self.runner = WalkRunner(load_yaml_typed(None, WalkScenario, data=scenario_yaml))
+
+    def ready(self) -> bool:
+        return True  # answered once the runner is built
 
     def run(self, episode: Episode) -> dict:
         return self.runner.run(episode)
@@ -125,7 +134,11 @@ def _alive(pid: int) -> bool:
 
 
 class RayExecutor(Executor):
-    """Workers as Ray actors (Executor's retries, timeouts and signals apply)."""
+    """Workers as Ray actors (Executor's retries, timeouts and signals apply): `ACTOR` built
+    on each with the scenario's YAML, side by side, each within BUILD_TIMEOUT_S before its
+    first rollout (whose timeout is then the rollout's alone), then asked to run(episode)."""
+
+    ACTOR = _Actor
 
     def __init__(self, scenario: WalkScenario, workers: int, timeout_s: float,
                  address: str | None = None):
@@ -148,12 +161,35 @@ class RayExecutor(Executor):
             ray.init(address=self._address, num_cpus=None if self._address else self.workers,
                      include_dashboard=False, log_to_driver=False,
                      logging_level=logging.WARNING)
-        self._actor = ray.remote(num_cpus=1)(_Actor)
+        self._actor = ray.remote(num_cpus=1)(self.ACTOR)
 
     def _start(self):
+        handle = self._spawn()
+        try:
+            self._await_built([handle])
+        except BaseException:
+            self._stop(handle, busy=True)
+            raise
+        return handle
+
+    def _start_all(self):
+        self._handles += [self._spawn() for _ in range(self.workers)]  # close() ends them
+        self._await_built(self._handles)
+
+    def _spawn(self) -> _Handle:
         from pydrake.common.yaml import yaml_dump_typed
 
         return _Handle(self._actor.remote(yaml_dump_typed(self.scenario)))
+
+    def _await_built(self, handles) -> None:
+        try:
+            self._ray.get([h.actor.ready.remote() for h in handles], timeout=BUILD_TIMEOUT_S)
+        except self._ray.exceptions.GetTimeoutError:
+            raise RunError(f"a Ray worker did not build its walking diagram within "
+                           f"{BUILD_TIMEOUT_S:g} s") from None
+        except self._ray.exceptions.RayActorError as e:
+            raise RunError(f"a Ray worker could not build its walking diagram: "
+                           f"{_last_line(getattr(e, 'error_msg', None) or str(e))}") from None
 
     def _submit(self, handle, episode):
         self._pending[handle] = handle.actor.run.remote(episode)

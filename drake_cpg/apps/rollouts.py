@@ -167,6 +167,12 @@ class Executor:
     def _start(self):
         raise NotImplementedError
 
+    def _start_all(self) -> None:
+        """Starts the workers into self._handles, one after the other (an executor may start
+        them side by side)."""
+        for _ in range(self.workers):
+            self._handles.append(self._start())
+
     def _submit(self, handle, episode: Episode) -> None:
         raise NotImplementedError
 
@@ -190,8 +196,7 @@ class Executor:
             self._open()
             if self._sigterm is not None:  # again: Ray's own handler replaces it
                 signal.signal(signal.SIGTERM, _raise_interrupted)
-            for _ in range(self.workers):
-                self._handles.append(self._start())
+            self._start_all()
         except BaseException:
             self.close()
             raise

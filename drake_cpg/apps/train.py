@@ -111,14 +111,14 @@ class TrainConfig:
             raise InputError("set the learner's rollouts with rollouts_per_iteration")
         require_int("iterations", self.iterations, lo=1)
         require_int("rollouts per iteration", self.rollouts_per_iteration, lo=2)
-        learner_options(self.learner, {**self.learner_options,
-                                       "rollouts": self.rollouts_per_iteration})
         if self.rollouts() > MAX_ROLLOUTS:
             raise InputError(
                 f"{self.iterations} iterations × {self.rollouts_per_iteration} rollouts × "
                 f"{len(self.curvatures)} curvatures, with the evaluation walks, are "
                 f"{self.rollouts():,} rollouts, more than the {MAX_ROLLOUTS:,} a run may take "
                 "(about 4 s of one core each)")
+        learner_options(self.learner, {**self.learner_options,
+                                       "rollouts": self.rollouts_per_iteration})
         unknown = sorted(set(self.learned) - set(NAMES))
         if unknown or not self.learned or len(set(self.learned)) != len(self.learned):
             raise InputError(f"learned entries must be distinct policy names, got "
