@@ -93,14 +93,17 @@ def test_an_output_that_is_a_folder_is_refused_before_the_work(tmp_path, capsys,
     assert len(err.splitlines()) == 1 and "--out" in err and "is a directory" in err, err
 
 
-def test_the_robustness_ladders_climb_in_worker_processes():
-    from drake_cpg.bench.robust import robust_section
+def test_the_robustness_ladders_climb_in_worker_processes(tmp_path):
+    # Through the report's robustness experiment, which renders the bench's section: one run
+    # tests both (tests/test_report.py leaves it out).
+    from drake_cpg.bench.report import robustness
 
-    section = robust_section(quick=True)
-    assert [row[0] for row in section.rows] == ["slope uphill (°)", "slope downhill (°)"]
+    text = robustness(tmp_path, quick=True)
+    rows = [line[2:-2].split(" | ") for line in text.splitlines() if line.startswith("| slope")]
+    assert [row[0] for row in rows] == ["slope uphill (°)", "slope downhill (°)"]
     # Two seconds on a 2° slope: on and off both stand (the first rung, the top of the quick
     # ladder); a failure of the machinery would read "none".
-    assert all(cell.startswith("**2") or cell.startswith("**-2") for row in section.rows
+    assert all(cell.startswith("**2") or cell.startswith("**-2") for row in rows
                for cell in row[1:])
 
 

@@ -1,29 +1,34 @@
-"""`drake-cpg report --quick`: every experiment runs, every file the index shows exists, and a
-stopped run picks up where it stopped."""
+"""`drake-cpg report --quick`: the experiments no other test runs, every file the index shows
+exists, and a stopped run picks up where it stopped."""
 
 import json
 import re
 
 import pytest
 
-from drake_cpg.bench.report import EXPERIMENTS, make_report
+from drake_cpg.bench.report import make_report
 from drake_cpg.errors import InputError
 
 # One worker runs this module (make test: pytest-xdist --dist loadgroup), so its quick report
 # is made once.
 pytestmark = pytest.mark.xdist_group("report")
+# The experiments no other test runs: the teaching, the robustness ladders and the Floquet
+# multipliers repeat tests/test_apps_teach.py's tiny teach and test_bench.py's CPG comparison,
+# test_bench.py's ladders (run through the report's robustness experiment there), and
+# examples/linearize.py's cycle (tests/test_examples.py).
+OWN = ["frequency_learning", "policy_learning", "walks"]
 
 
 @pytest.fixture(scope="module")
 def quick_report(tmp_path_factory):
     out = tmp_path_factory.mktemp("report")
-    return out, make_report(out, quick=True, progress=False)
+    return out, make_report(out, quick=True, only=OWN, progress=False)
 
 
 def test_quick_report_links_only_files_it_wrote(quick_report):
     out, index = quick_report
     text = index.read_text()
-    assert text.count("\n## ") == len(EXPERIMENTS)
+    assert text.count("\n## ") == len(OWN)
     links = re.findall(r"\]\(([^)]+)\)", text)
     assert any(link.endswith(".html") for link in links)
     assert sum(link.endswith(".png") for link in links) >= 10
@@ -32,7 +37,7 @@ def test_quick_report_links_only_files_it_wrote(quick_report):
     assert "drake " in text and "at commit " in text
     # Each section names the commit its experiment ran at: a result kept from an earlier
     # commit must not pass for the index's.
-    assert text.count(", at commit ") == len(EXPERIMENTS)
+    assert text.count(", at commit ") == len(OWN)
 
 
 def test_o_neuron_learns_the_input_frequency_from_every_start(quick_report):
@@ -46,11 +51,11 @@ def test_o_neuron_learns_the_input_frequency_from_every_start(quick_report):
 
 def test_a_stopped_report_runs_only_what_is_missing(quick_report):
     out, _ = quick_report
-    kept = {n: (out / n / "result.json").stat().st_mtime_ns for n in EXPERIMENTS}
+    kept = {n: (out / n / "result.json").stat().st_mtime_ns for n in OWN}
     (out / "frequency_learning" / "result.json").unlink()
-    make_report(out, quick=True, progress=False)
+    make_report(out, quick=True, only=OWN, progress=False)
     assert (out / "frequency_learning" / "result.json").exists()
-    for name in set(EXPERIMENTS) - {"frequency_learning"}:
+    for name in set(OWN) - {"frequency_learning"}:
         assert (out / name / "result.json").stat().st_mtime_ns == kept[name], name
     make_report(out, quick=False, only=["frequency_learning"], progress=False)
     full = json.loads((out / "frequency_learning" / "result.json").read_text())
