@@ -25,3 +25,25 @@ def test_gait_figures_come_from_the_network_metrics():
     assert GaitFigures.of(net) == GaitFigures(1.1, 0.16)
     with pytest.raises(InputError, match="no taught_curvature"):
         GaitFigures.of(LcpgnnSet(metrics={"teacher_speed_mps": 0.18}))
+    assert GaitFigures.of(LcpgnnSet(metrics={"taught_curvature": 1.1,
+                                             "teacher_speed_mps": 0.18})).speed_mps == 0.18
+
+
+@pytest.mark.parametrize("metrics", [{}, {"cpg_speed_mps": 0.0}, {"teacher_speed_mps": -0.1},
+                                     {"cpg_speed_mps": float("nan"), "teacher_speed_mps": 0.2}])
+def test_a_network_without_a_walking_speed_is_refused(metrics):
+    # It returned speed 0 silently: the MLR then commands no yaw rate on any curve.
+    with pytest.raises(InputError, match="no walking speed"):
+        GaitFigures.of(LcpgnnSet(metrics={"taught_curvature": 1.1, **metrics}))
+
+
+def test_the_walk_refuses_such_a_network_in_one_line(tmp_path, capsys):
+    from drake_cpg.cli import main
+    from drake_cpg.cpg.persistence import save
+
+    net = load_network()
+    del net.metrics["cpg_speed_mps"], net.metrics["teacher_speed_mps"]
+    save(net, tmp_path / "net.yaml")
+    assert main(["walk", "--cpg", str(tmp_path / "net.yaml"), "--duration", "0.1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "no walking speed" in err, err

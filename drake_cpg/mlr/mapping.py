@@ -23,13 +23,18 @@ class GaitFigures:
     @staticmethod
     def of(network_set) -> "GaitFigures":
         """From a learned set's metrics: `taught_curvature` and the CPG's own measured speed
-        (`cpg_speed_mps`; the teacher's before the CPG was measured)."""
+        (`cpg_speed_mps`; the teacher's before the CPG was measured). A set without either
+        is refused: the MLR's yaw-rate command is curvature × speed."""
         m = network_set.metrics
         taught = m.get("taught_curvature", 0.0)
         if not taught or not math.isfinite(taught):
             raise InputError("the CPG network has no taught_curvature: re-teach it to walk arcs")
-        return GaitFigures(float(taught), float(m.get("cpg_speed_mps",
-                                                      m.get("teacher_speed_mps", 0.0))))
+        speed = m.get("cpg_speed_mps", m.get("teacher_speed_mps"))
+        if speed is None or not math.isfinite(speed) or speed <= 0:
+            raise InputError(f"the CPG network has no walking speed (metrics cpg_speed_mps or "
+                             f"teacher_speed_mps > 0, got {speed!r}): re-teach it "
+                             f"(drake-cpg teach)")
+        return GaitFigures(float(taught), float(speed))
 
 
 def default_turn(curvature: float, gait: GaitFigures) -> float:

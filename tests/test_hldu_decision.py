@@ -1,0 +1,123 @@
+"""The HLDU's decisions: the steering law and its clip, the search when the path is lost, and
+its seeded perception noise; the system alone, inputs fixed, one update at a time."""
+
+import numpy as np
+import pytest
+
+from drake_cpg.hldu.decision import Hldu, HlduConfig, steer
+from drake_cpg.hldu.paths import MIN_TURN_RADIUS_M, PathSpec
+
+LIMIT = 1.0 / MIN_TURN_RADIUS_M  # the tightest curvature the HLDU commands, 1/m
+STATE_SIZE = 13  # [qw qx qy qz x y z, velocities]: the HLDU reads the pose only
+
+
+def _pose(x: float, y: float, yaw: float = 0.0) -> np.ndarray:
+    state = np.zeros(STATE_SIZE)
+    state[:4] = [np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)]
+    state[4:6] = x, y
+    return state
+
+
+def _update(hldu: Hldu, context, steps: int = 1) -> None:
+    for _ in range(steps):
+        context.SetDiscreteState(hldu.EvalUniquePeriodicDiscreteUpdate(context))
+
+
+def _ground_truth(config: HlduConfig, pose: np.ndarray, path: PathSpec | None = None):
+    hldu = Hldu(path or PathSpec(), config, STATE_SIZE)
+    context = hldu.CreateDefaultContext()
+    hldu.nao_state_input.FixValue(context, pose)
+    return hldu, context
+
+
+def test_the_steering_law_and_its_clip():
+    c = HlduConfig()
+    # κ_ahead − k_y e_y − k_ψ e_ψ within the clip: 0.5 − 4·0.05 − 3·(−0.1) = 0.6
+    assert steer(0.5, 0.05, -0.1, c) == pytest.approx(0.6)
+    # Far off the path the command is the tightest turn back, never tighter.
+    assert steer(0.0, 1.0, 0.0, c) == -LIMIT  # 1 m left of the path: turn right
+    assert steer(0.0, -1.0, 0.0, c) == LIMIT
+    assert steer(2.0, 0.0, -1.0, c) == LIMIT  # the path's own curvature plus a heading error
+    assert steer(-2.0, 0.0, 1.0, c) == -LIMIT
+
+
+def test_the_system_commands_the_clipped_turn_back_to_the_path():
+    hldu, context = _ground_truth(HlduConfig(), _pose(0.5, 0.1))
+    _update(hldu, context)
+    kappa, speed = hldu.command_output.Eval(context)
+    assert kappa == pytest.approx(-4.0 * 0.1) and speed == PathSpec().speed
+    assert hldu.path_errors_output.Eval(context) == pytest.approx([0.1, 0.0, 0.0])
+    hldu.nao_state_input.FixValue(context, _pose(1.0, 2.0))  # 2 m left of the path
+    _update(hldu, context)
+    assert hldu.command_output.Eval(context)[0] == -LIMIT
+
+
+def _vision(config: HlduConfig):
+    hldu = Hldu(PathSpec(kind="arc", radius=1.0), config)
+    return hldu, hldu.CreateDefaultContext()
+
+
+@pytest.mark.parametrize("lateral, last_kappa, side", [
+    (0.1, 0.0, -1.0),  # last seen with the robot left of the path: it lies right, turn right
+    (-0.1, 0.0, 1.0),  # right of it: turn left
+    (0.0, -0.3, -1.0),  # on it: keep turning the way the last command turned
+    (0.0, 0.0, 1.0),  # on it and straight: left
+])
+def test_lost_it_searches_towards_where_the_path_was_last_seen(lateral, last_kappa, side):
+    config = HlduConfig(mode="vision", lateral_gain=0.0, heading_gain=0.0)
+    hldu, context = _vision(config)
+    hldu.path_estimate_input.FixValue(context, [lateral, 0.02, last_kappa])  # κ_cmd = κ_ahead
+    hldu.path_lost_input.FixValue(context, [0.0])
+    _update(hldu, context)
+    assert hldu.command_output.Eval(context)[0] == pytest.approx(last_kappa)
+    # The vision loses the path; what it estimates then means nothing (NaN).
+    hldu.path_estimate_input.FixValue(context, [np.nan, np.nan, np.nan])
+    hldu.path_lost_input.FixValue(context, [1.0])
+    _update(hldu, context, steps=3)
+    assert hldu.command_output.Eval(context)[0] == side * config.search_curvature
+    # It reports the errors it last saw, and that it is searching.
+    assert hldu.path_errors_output.Eval(context) == pytest.approx([lateral, 0.02, 1.0])
+    # Found again: it steers by the estimate at once.
+    hldu.path_estimate_input.FixValue(context, [0.0, 0.0, 0.4])
+    hldu.path_lost_input.FixValue(context, [0.0])
+    _update(hldu, context)
+    assert hldu.command_output.Eval(context)[0] == pytest.approx(0.4)
+    assert hldu.path_errors_output.Eval(context)[2] == 0.0
+
+
+def _perceived(config: HlduConfig, steps: int) -> np.ndarray:
+    """The lateral and heading errors the HLDU perceives at a fixed pose, update by update."""
+    hldu, context = _ground_truth(config, _pose(0.5, 0.1, 0.05))
+    out = []
+    for _ in range(steps):
+        _update(hldu, context)
+        out.append(hldu.path_errors_output.Eval(context)[:2].copy())
+    return np.array(out)
+
+
+def test_perception_noise_is_seeded_and_of_its_standard_deviation():
+    noisy = HlduConfig(lateral_noise_m=0.02, heading_noise_rad=0.05, seed=3)
+    truth = _perceived(HlduConfig(), 1)[0]
+    assert truth == pytest.approx([0.1, 0.05])
+    a, b = _perceived(noisy, 400), _perceived(noisy, 400)
+    np.testing.assert_array_equal(a, b)  # the same seed: the same draws
+    other = HlduConfig(lateral_noise_m=0.02, heading_noise_rad=0.05, seed=4)
+    assert not np.allclose(_perceived(other, 400), a)
+    error = a - truth
+    assert np.abs(error.mean(axis=0)).max() < 3 * 0.05 / np.sqrt(400)  # unbiased
+    assert error.std(axis=0) == pytest.approx([0.02, 0.05], rel=0.15)
+    assert abs(np.corrcoef(error[:-1, 0], error[1:, 0])[0, 1]) < 0.25  # fresh each update (5σ)
+    assert abs(np.corrcoef(error[:, 0], error[:, 1])[0, 1]) < 0.25  # and apart for each error
+
+
+def test_perception_noise_depends_on_the_seed_and_the_step_only():
+    # A run reset to a step draws what the first run drew at that step: the noise does not
+    # depend on what the HLDU perceived before (a rollout reset gives the same walk).
+    config = HlduConfig(lateral_noise_m=0.02, seed=7)
+    first = _perceived(config, 10)
+    hldu, context = _ground_truth(config, _pose(0.5, 0.1, 0.05))
+    state = context.get_discrete_state_vector().CopyToVector()
+    state[5] = 6  # the step counter
+    context.SetDiscreteState(state)
+    _update(hldu, context)
+    assert hldu.path_errors_output.Eval(context)[0] == first[6, 0]
