@@ -36,7 +36,7 @@ def test_layer_cost_section_times_every_kernel_of_the_layer():
 
     from drake_cpg.bench.walk import layer_cost_section
     from drake_cpg.cpg.compiled import Kernel
-    from drake_cpg.cpg.layer import layer_rhs_kernel
+    from drake_cpg.cpg.layer_kernels import layer_rhs_kernel
 
     home = layer_rhs_kernel.python.__module__  # the module of the layer's kernels
     kernels = {name for name, value in vars(importlib.import_module(home)).items()

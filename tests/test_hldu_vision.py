@@ -150,6 +150,7 @@ def test_weights_make_the_fit_describe_the_path_near_the_robot():
     (VisionConfig(memory_points=2), "memory_points must be a whole number >= 3"),
     (VisionConfig(weight_radius_m=0.0), "weight_radius_m must be > 0"),
     (VisionConfig(min_pixels=2), "min_pixels must be a whole number >= 3"),
+    (VisionConfig(min_pixels=True), "min_pixels must be a whole number >= 3, got True"),
     (VisionConfig(max_range_m=float("nan")), "max_range_m must be finite"),
 ])
 def test_bad_vision_configs(config, msg):

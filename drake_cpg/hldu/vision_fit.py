@@ -35,8 +35,7 @@ import numpy as np
 from pydrake.math import RigidTransform
 from pydrake.systems.sensors import CameraInfo
 
-from drake_cpg.errors import InputError
-from drake_cpg.io import require_finite
+from drake_cpg.io import require_finite, require_int
 from drake_cpg.nao.camera import pixel_rays
 
 ESTIMATE_SIZE = 3  # lateral m, heading rad, curvature 1/m
@@ -59,17 +58,13 @@ class VisionConfig:
 
     def validate(self) -> None:
         require_finite("vision min_redness", self.min_redness, positive=True, hi=0.99)
-        if not isinstance(self.min_pixels, int) or self.min_pixels < 3:
-            raise InputError(f"vision min_pixels must be a whole number >= 3, got "
-                             f"{self.min_pixels!r}")
+        require_int("vision min_pixels", self.min_pixels, lo=3, what="a whole number")
         require_finite("vision min_extent_m", self.min_extent_m, nonnegative=True, hi=10.0)
         require_finite("vision max_range_m", self.max_range_m, positive=True, hi=100.0)
         require_finite("vision outlier_m", self.outlier_m, positive=True, hi=10.0)
         require_finite("vision weight_radius_m", self.weight_radius_m, positive=True, hi=100.0)
         require_finite("vision memory_s", self.memory_s, nonnegative=True, hi=30.0)
-        if not isinstance(self.memory_points, int) or self.memory_points < 3:
-            raise InputError(f"vision memory_points must be a whole number >= 3, got "
-                             f"{self.memory_points!r}")
+        require_int("vision memory_points", self.memory_points, lo=3, what="a whole number")
 
 
 @dataclass
