@@ -39,7 +39,7 @@ def _users_folder(tmp_path) -> Path:
 # policy.yaml, learning_curve.png and index.md, report deleted floquet/ with the user's file,
 # and demo and walk --camera-record wrote over the user's files.
 @pytest.mark.parametrize("command", [
-    ["train", "--iterations", "1", "--rollouts-per-iteration", "2", "--episode-s", "0.5",
+    ["train", "--iterations", "1", "--rollouts-per-iteration", "3", "--episode-s", "0.5",
      "--curvatures", "0", "--out", "{}"],
     ["report", "--quick", "--only", "floquet", "--out", "{}"],
     ["demo", "--duration", "0.3", "--out", "{}"],
