@@ -8,6 +8,7 @@ from pydrake.systems.framework import DiagramBuilder
 
 from drake_cpg.nao import urdf
 from drake_cpg.nao.joints import COUPLED_JOINT, FSRS, JOINTS, MOTORS, facts, model_path
+from drake_cpg.nao.motors import motor_table
 
 
 @pytest.fixture(scope="module")
@@ -58,17 +59,23 @@ def test_every_joint_limit(plant):
     assert {j["name"] for j in facts()["joints"]} == set(JOINTS)
 
 
-def test_one_actuator_per_motor_with_torque_limits_and_rotor_inertia(plant):
+def test_one_actuator_per_motor_with_its_dc_motor_and_rotor_inertia(plant):
     by_name = {j["name"]: j for j in facts()["joints"]}
     names = [plant.get_joint_actuator(i).name() for i in plant.GetJointActuatorIndices()]
     assert names == list(MOTORS)  # actuator order is the project's motor order
     for name in MOTORS:
         a = plant.GetJointActuatorByName(name)
-        assert a.effort_limit() == pytest.approx(by_name[name]["effort_Nm"])
+        motor = motor_table()[name]
+        # The voltage limit caps the command at the stall torque; the back-EMF is the
+        # motor's joint damping (drake_cpg.nao.motors).
+        assert a.effort_limit() == pytest.approx(motor.stall_torque)
+        assert plant.GetJointByName(name).default_damping() == pytest.approx(motor.damping)
         assert a.default_gear_ratio() == pytest.approx(by_name[name]["gear_reduction"])
         assert a.default_reflected_inertia() == pytest.approx(
             urdf.ROTOR_INERTIA * by_name[name]["gear_reduction"] ** 2)
     assert not plant.HasJointActuatorNamed(COUPLED_JOINT)
+    # The one HipYawPitch motor damps both joints through the coupler, once.
+    assert plant.GetJointByName(COUPLED_JOINT).default_damping() == 0.0
 
 
 def test_hip_yaw_pitch_coupler(plant):

@@ -28,7 +28,7 @@ from drake_cpg.hldu.paths import PathSpec, fit_circle, lateral_error
 from drake_cpg.io import load_yaml_typed
 from drake_cpg.llj.builders import MakeTrackingDiagram, TrackingDiagram, llj_simulator_config
 from drake_cpg.llj.pid import LljConfig
-from drake_cpg.nao.joints import MOTORS, motor_velocity_ratio
+from drake_cpg.nao.joints import MOTORS, motor_velocity_ratio, overspeed
 from drake_cpg.nao.world import WorldConfig
 from drake_cpg.sim.metrics import fall_time, torso_pose
 from drake_cpg.sim.runtime import RunLogs, check_duration, simulate
@@ -105,6 +105,7 @@ def walk_summary(gait: TeacherGait, logs: RunLogs) -> dict:
         "lateral_drift_m": float(lateral[-1]),
         "heading_creep_rad_per_step": float(creep[-1] / steps_done),
         "max_velocity_ratio": motor_velocity_ratio(logs["estimated_state"][:, len(MOTORS):]),
+        "overspeed": overspeed(logs.t, logs["estimated_state"][:, len(MOTORS):]),
     }
     if p.curvature != 0:
         _, radius = fit_circle(pose[t <= end, :2])

@@ -18,7 +18,7 @@ from pydrake.systems.primitives import ConstantVectorSource
 from drake_cpg.llj.builders import MakeTrackingDiagram, TrackingDiagram, llj_simulator_config
 from drake_cpg.llj.pid import LljConfig
 from drake_cpg.nao.disturbances import PushConfig
-from drake_cpg.nao.joints import MOTORS, motor_velocity_ratio
+from drake_cpg.nao.joints import MOTORS, motor_velocity_ratio, overspeed
 from drake_cpg.nao.world import WorldConfig, motor_stand_pose
 from drake_cpg.sim.metrics import fall_time, torso_height_and_tilt
 from drake_cpg.sim.runtime import RunLogs, check_duration, simulate
@@ -84,6 +84,7 @@ def summarise_stand(logs: RunLogs, duration: float, wall: float) -> dict:
         "max_joint_tracking_error_rad": float(tracking.max()),
         "worst_tracked_joint": MOTORS[int(tracking.max(axis=0).argmax())],
         "max_velocity_ratio": motor_velocity_ratio(logs["estimated_state"][:, n:]),
+        "overspeed": overspeed(logs.t, logs["estimated_state"][:, n:]),
         "realtime_factor": float(duration / wall) if wall > 0 else math.inf,
     }
 

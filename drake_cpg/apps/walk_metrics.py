@@ -13,7 +13,7 @@ from drake_cpg.hldu.paths import (
     sample,
 )
 from drake_cpg.mlr.payoff import PayoffConfig, payoff
-from drake_cpg.nao.joints import MOTORS, facts, motor_velocity_ratio
+from drake_cpg.nao.joints import MOTORS, facts, motor_velocity_ratio, overspeed
 from drake_cpg.nao.world import GRAVITY
 from drake_cpg.sim.metrics import fall_time, torso_pose
 from drake_cpg.sim.runtime import RunLogs
@@ -52,6 +52,7 @@ def summarise_walk(logs: RunLogs, path: PathSpec, duration: float, wall: float,
                          facts()["total_mass_kg"] * GRAVITY,
                          fell_at, payoff_config),
         "max_velocity_ratio": motor_velocity_ratio(logs["estimated_state"][:, len(MOTORS):]),
+        "overspeed": overspeed(logs.t, logs["estimated_state"][:, len(MOTORS):]),
         "realtime_factor": float(duration / wall) if wall > 0 else math.inf,
     }
 

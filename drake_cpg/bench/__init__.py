@@ -19,6 +19,7 @@ from pydrake.systems.analysis import ApplySimulatorConfig, Simulator, SimulatorC
 from pydrake.systems.framework import Diagram, DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import ConstantVectorSource
 
+from drake_cpg.llj.builders import plant_pd_gains
 from drake_cpg.llj.pid import LljConfig
 from drake_cpg.nao.joints import MOTORS
 from drake_cpg.nao.world import AddNao, WorldConfig
@@ -26,7 +27,7 @@ from drake_cpg.sim.python_systems import skip_witness_lookups
 
 # Modules of drake_cpg.bench with a `sections(quick)` provider, in docs/benchmarks.md order;
 # `bench --only NAME` selects by these names.
-PROVIDERS = ("nao", "cpg", "walk", "rollouts", "robust")
+PROVIDERS = ("motors", "nao", "cpg", "walk", "rollouts", "robust")
 
 
 @dataclass
@@ -100,8 +101,7 @@ def MakeBarePlantDiagram(world: WorldConfig, llj: LljConfig, source: LeafSystem)
     the desired motor state (2·25) by a C++ `source` (ConstantVectorSource, TrajectorySource),
     with no sensors, no LLJ system and no Python in the loop."""
     builder = DiagramBuilder()
-    kp, kd, _ = llj.gains()
-    nao = AddNao(builder, world, pd_gains=(kp, kd))
+    nao = AddNao(builder, world, pd_gains=plant_pd_gains(llj, world))
     builder.AddNamedSystem("desired_state", source)
     builder.Connect(source.get_output_port(), nao.plant.get_desired_state_input_port(nao.model))
     zero = builder.AddNamedSystem("zero_torque", ConstantVectorSource(np.zeros(len(MOTORS))))

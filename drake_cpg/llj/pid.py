@@ -12,8 +12,11 @@ Two ways to run it, chosen by measurement (docs/llj.md):
 - "explicit": this system outputs the whole saturated PID torque. Used on continuous plants
   (linearisation, stability analysis) and wherever the loop must be one differentiable system.
 The PID is a diagram of Drake's C++ primitives: it adds no Python to the simulation loop.
-Torque limits are enforced; the motors' velocity limits are not (Drake's joints do not limit
-speed): runs report the largest joint speed as a fraction of its limit instead.
+The motors are voltage-limited DC motors (drake_cpg.nao.motors): the command saturates at the
+stall torque and the plant's joints apply the back-EMF damping b·v, so no joint outruns its
+no-load speed. The LLJ feeds b·v_d forward and leaves kd − b to the derivative term, so that
+while no motor saturates the loop is exactly kp·e + kd·ė + s, as with ideal motors (b = 0):
+the back-EMF is part of the loop's damping, not added to it.
 """
 
 # No `from __future__ import annotations` here: yaml_load_typed reads the dataclasses' field
@@ -25,6 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import (
+    Adder,
     Demultiplexer,
     DiscreteTimeIntegrator,
     Integrator,
@@ -88,6 +92,19 @@ class LljConfig:
         return self.arms
 
 
+def derivative_gains(kd, back_emf) -> np.ndarray:
+    """The derivative gains the controller itself applies (N·m·s/rad): the loop's kd less the
+    back-EMF damping b that the motors apply on their own. A kd below b is refused: the
+    motor alone damps more than that."""
+    kd, b = np.asarray(kd, dtype=float), np.asarray(back_emf, dtype=float)
+    low = np.flatnonzero(kd < b - 1e-12)
+    if low.size:
+        m = MOTORS[low[0]] if kd.size == len(MOTORS) else f"motor {low[0]}"
+        raise InputError(f"llj kd of {m} is {kd[low[0]]:g} N·m·s/rad, below its motor's "
+                         f"back-EMF damping {b[low[0]]:.3g}: the motor alone damps more")
+    return kd - b
+
+
 class JointPid(Diagram):
     """One PID per motor (n motors, MOTORS order on the NAO), built from Drake's C++ primitives
     (Multiplexer, SparseMatrixGain, Saturation, Integrator), so it costs nothing in Python,
@@ -95,34 +112,42 @@ class JointPid(Diagram):
 
     Input  desired_state (2n): desired angles (rad) then desired rates (rad/s).
     Input  estimated_state (2n): encoder angles (rad) then rates (rad/s).
-    Output control (n, N·m): "explicit": the saturated PID torque; "implicit_pd": the
-           integral torque s only (the plant adds its implicit P and D and clamps the sum).
+    Output control (n, N·m): "explicit": the saturated command
+           clip(kp·e + (kd − b)·ė + b·v_d + s, ±τ_max); "implicit_pd": the integral torque s
+           and the back-EMF feed-forward b·v_d only (the plant adds its implicit P and D, with
+           kd − b, and clamps the sum).
     State  s (n, N·m): the integral torque, in the subsystem named "integral".
+
+    back_emf: the motors' back-EMF damping b (n, N·m·s/rad), which the plant's joints apply
+    (0: ideal motors).
     """
 
     def __init__(self, kp, kd, ki, effort_limits, mode: str = "implicit_pd",
-                 anti_windup_rate: float = 20.0, time_step: float = 0.0):
+                 anti_windup_rate: float = 20.0, time_step: float = 0.0, back_emf=None):
         super().__init__()
         if mode not in MODES:
             raise InputError(f"JointPid mode must be one of {MODES}, got {mode!r}")
         kp, kd, ki, tau = (np.asarray(a, dtype=float).ravel() for a in (kp, kd, ki,
                                                                           effort_limits))
         n = kp.size
-        if any(a.size != n for a in (kd, ki, tau)):
+        bemf = np.zeros(n) if back_emf is None else np.asarray(back_emf, dtype=float).ravel()
+        if any(a.size != n for a in (kd, ki, tau, bemf)):
             raise InputError("JointPid gains and limits must all have one entry per motor")
+        kd_own = derivative_gains(kd, bemf)
         self.mode, self.num_motors = mode, n
         k_aw = float(anti_windup_rate) * (ki > 0)
         eye, zero = np.eye(n), np.zeros((n, n))
         b = DiagramBuilder()
         # z = [q_d, v_d, q, v, s]
         mux = b.AddNamedSystem("stack", Multiplexer([2 * n, 2 * n, n]))
-        # [ki·e ; u] with e = q_d − q, ė = v_d − v, u = kp·e + kd·ė + s
+        # [ki·e ; u ; b·v_d] with e = q_d − q, ė = v_d − v, u = kp·e + (kd − b)·ė + b·v_d + s
         # Sparse gains: a dense product of these mostly-zero matrices cost the walk ≈ 5 µs per
         # plant step (docs/benchmarks.md); the walk's logs are the same bit for bit.
         terms = b.AddNamedSystem("pid_terms", SparseMatrixGain(csc_matrix(np.block([
             [np.diag(ki), zero, -np.diag(ki), zero, zero],
-            [np.diag(kp), np.diag(kd), -np.diag(kp), -np.diag(kd), eye]]))))
-        split = b.AddNamedSystem("split", Demultiplexer([n, n]))
+            [np.diag(kp), np.diag(kd), -np.diag(kp), -np.diag(kd_own), eye],
+            [zero, np.diag(bemf), zero, zero, zero]]))))
+        split = b.AddNamedSystem("split", Demultiplexer([n, n, n]))
         saturation = b.AddNamedSystem("saturation", Saturation(-tau, tau))
         # ṡ = ki·e + k_aw·(u_sat − u)
         windup = b.AddNamedSystem("windup_stack", Multiplexer([n, n, n]))
@@ -146,7 +171,13 @@ class JointPid(Diagram):
         else:
             clamp = b.AddNamedSystem("integral_clamp", Saturation(-tau, tau))
             b.Connect(integral.get_output_port(), clamp.get_input_port())
-            b.ExportOutput(clamp.get_output_port(), "control")
+            if bemf.any():
+                feed = b.AddNamedSystem("feedforward", Adder(2, n))
+                b.Connect(clamp.get_output_port(), feed.get_input_port(0))
+                b.Connect(split.get_output_port(2), feed.get_input_port(1))
+                b.ExportOutput(feed.get_output_port(), "control")
+            else:
+                b.ExportOutput(clamp.get_output_port(), "control")
         b.BuildInto(self)
         self.integral = integral
         self.desired_state_input = self.GetInputPort("desired_state")

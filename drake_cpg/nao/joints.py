@@ -88,8 +88,29 @@ def motor_velocity_limits():
 
 
 def motor_velocity_ratio(motor_rates) -> float:
-    """Largest |motor speed| / its limit over samples (N, 25) rad/s: Drake's joints do not
-    enforce NAO's velocity limits, so runs report how far above them they went."""
+    """Largest |motor speed| / its limit (the motor's no-load speed) over samples (N, 25)
+    rad/s. The DC motors (drake_cpg.nao.motors) keep it at 1 or below by their own torque;
+    ideal motors do not."""
     import numpy as np
 
     return float((np.abs(np.atleast_2d(motor_rates)) / motor_velocity_limits()).max())
+
+
+# A joint faster than this × its no-load speed was driven by an outside force (gravity in a
+# fall, an impact): its own motor cannot do it.
+OVERSPEED_RATIO = 1.02
+
+
+def overspeed(t, motor_rates, ratio: float = OVERSPEED_RATIO) -> dict | None:
+    """When the motors ran faster than `ratio` × their no-load speed over samples t (N,) s,
+    rates (N, 25) rad/s: None if never; else the first such sample (`from_s`, `motor`) and
+    the fastest (`peak_s`, `peak_motor`, `peak_ratio`)."""
+    import numpy as np
+
+    r = np.abs(np.atleast_2d(motor_rates)) / motor_velocity_limits()
+    over = np.argwhere(r > ratio)
+    if not over.size:
+        return None
+    (i, j), (pi, pj) = over[0], np.unravel_index(np.argmax(r), r.shape)
+    return {"from_s": float(t[i]), "motor": MOTORS[j], "peak_s": float(t[pi]),
+            "peak_motor": MOTORS[pj], "peak_ratio": float(r[pi, pj])}

@@ -9,8 +9,10 @@ Modelling choices (see docs/nao-model.md):
   sole, four spheres of radius SOLE_SPHERE_RADIUS at the FSR positions and four at the corners
   of the foot plate (SOLE, 160 × 88 mm), RIM_GAP higher (their contact forces make the
   foot-pressure readings), plus a torso box and a head sphere so falls look like falls;
-- one actuator per motor, effort limit from the facts; RHipYawPitch carries a URDF <mimic> of
-  LHipYawPitch, which Drake turns into a coupler constraint on SAP plants;
+- one actuator per motor, a voltage-limited DC motor (drake_cpg.nao.motors): its stall torque
+  is the effort limit and its back-EMF the joint's damping; RHipYawPitch carries a URDF <mimic>
+  of LHipYawPitch, which Drake turns into a coupler constraint on SAP plants, and no damping of
+  its own (the one motor's acts through the coupler);
 - each actuator has the reflected inertia of its motor's rotor, ROTOR_INERTIA × gear², which
   keeps explicit torque control stable at millisecond steps and gives the near-massless gripper
   joints a physical inertia.
@@ -25,6 +27,7 @@ from xml.sax.saxutils import quoteattr
 
 from drake_cpg.io import atomic_write
 from drake_cpg.nao.joints import COUPLED_JOINT, COUPLED_TO, FSRS, facts, model_path
+from drake_cpg.nao.motors import motor_table
 
 SOLE_SPHERE_RADIUS = 0.005  # m
 # Height of the foot plate's rim above the FSRs' contact plane (m): a flat foot stands on its
@@ -147,7 +150,7 @@ def _origin(s: Shape) -> str:
 def urdf_text() -> str:
     """The URDF of the NAO model, as a string."""
     data = facts()
-    visuals, collisions = _visuals(), _collisions()
+    visuals, collisions, motors = _visuals(), _collisions(), motor_table()
     lines = [
         '<?xml version="1.0"?>',
         "<!-- Written by drake_cpg.nao.urdf from nao_h25_v50.yaml; do not edit by hand. -->",
@@ -181,6 +184,8 @@ def urdf_text() -> str:
             ]
         lines.append("  </link>")
     for j in data["joints"]:
+        motor = motors.get(j["name"])
+        effort = motor.stall_torque if motor else j["effort_Nm"]
         lines += [
             f'  <joint name="{j["name"]}" type="revolute">',
             f'    <parent link="{j["parent"]}"/>',
@@ -188,8 +193,10 @@ def urdf_text() -> str:
             f'    <origin xyz="{_vec(j["xyz_m"])}" rpy="{_vec(j["rpy_rad"])}"/>',
             f'    <axis xyz="{_vec(j["axis"])}"/>',
             f'    <limit lower="{_f(j["lower_rad"])}" upper="{_f(j["upper_rad"])}"'
-            f' effort="{_f(j["effort_Nm"])}" velocity="{_f(j["velocity_rad_s"])}"/>',
+            f' effort="{_f(effort)}" velocity="{_f(j["velocity_rad_s"])}"/>',
         ]
+        if motor:
+            lines.append(f'    <dynamics damping="{_f(motor.damping)}"/>')
         if j["name"] == COUPLED_JOINT:
             assert j.get("mimics") == COUPLED_TO
             lines.append(f'    <mimic joint="{COUPLED_TO}" multiplier="1" offset="0"/>')

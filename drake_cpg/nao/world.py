@@ -43,6 +43,7 @@ from drake_cpg.nao.joints import (
     TORSO,
     model_path,
 )
+from drake_cpg.nao.motors import MOTOR_MODELS, ideal_effort_limits
 
 GRAVITY = 9.81  # m/s²
 
@@ -153,6 +154,10 @@ class WorldConfig:
     terrain: TerrainConfig = field(default_factory=TerrainConfig)
     # Ground slope, degrees; positive: the robot facing +x walks uphill.
     slope_deg: float = 0.0
+    # The joint motors: "dc", voltage-limited DC motors whose torque falls with speed to zero
+    # at the no-load speed (drake_cpg.nao.motors), or "ideal", torque sources limited by the
+    # facts table's effort limits at any speed (the model before the DC motors).
+    motors: str = "dc"
 
     def validate(self, discrete: bool = False) -> None:
         """Checks every field; `discrete` also asks for a discrete plant (a free-standing NAO
@@ -167,6 +172,9 @@ class WorldConfig:
                 "and below 10 µs one simulated second costs minutes")
         require_finite("friction", self.friction, positive=True, hi=10.0)
         require_finite("slope_deg", self.slope_deg, lo=-45.0, hi=45.0)
+        if self.motors not in MOTOR_MODELS:
+            raise InputError(f"motors must be one of {', '.join(MOTOR_MODELS)}, got "
+                             f"{self.motors!r}")
         self.contact.validate()
         self.terrain.validate()
         if self.plant.time_step == 0 and self.plant.discrete_contact_approximation:
@@ -224,6 +232,8 @@ def AddNao(builder, config: WorldConfig | None = None, *,
         raise InputError("a free-standing NAO needs a discrete plant (time_step > 0): the "
                          "HipYawPitch coupler constraint is a SAP constraint")
     _add_ground(plant, config.contact.properties(config.friction), config.terrain)
+    if config.motors == "ideal":
+        _use_ideal_motors(plant, model)
     if pd_gains is not None:
         if config.plant.time_step == 0:
             raise InputError("implicit PD gains need a discrete plant (time_step > 0)")
@@ -235,6 +245,13 @@ def AddNao(builder, config: WorldConfig | None = None, *,
     _set_contact(plant, scene_graph, model, config)
     set_default_stance(plant, model, stand_positions(), floating=weld_torso is None)
     return NaoHandles(plant, scene_graph, model, config)
+
+
+def _use_ideal_motors(plant: MultibodyPlant, model) -> None:
+    """The facts table's torque limits at any speed, and no back-EMF damping."""
+    for name, limit in zip(MOTORS, ideal_effort_limits(), strict=True):
+        plant.GetJointActuatorByName(name, model).set_effort_limit(float(limit))
+        plant.GetJointByName(name, model).set_default_damping(0.0)
 
 
 def _weld_joint_at_zero(plant: MultibodyPlant, name: str, model) -> None:

@@ -447,56 +447,64 @@
     <child link="Neck"/>
     <origin xyz="0 0 0.1265" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.08567" upper="2.08567" effort="1.547" velocity="8.26797"/>
+    <limit lower="-2.08567" upper="2.08567" effort="1.8152616" velocity="8.26797"/>
+    <dynamics damping="0.218895043"/>
   </joint>
   <joint name="HeadPitch" type="revolute">
     <parent link="Neck"/>
     <child link="Head"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.671952" upper="0.514872" effort="1.532" velocity="7.19407"/>
+    <limit lower="-0.671952" upper="0.514872" effort="2.0924976" velocity="7.19407"/>
+    <dynamics damping="0.290862293"/>
   </joint>
   <joint name="LHipYawPitch" type="revolute">
     <parent link="torso"/>
     <child link="LPelvis"/>
     <origin xyz="0 0.05 -0.085" rpy="0 0 0"/>
     <axis xyz="0 0.707106 -0.707106"/>
-    <limit lower="-1.14529" upper="0.740718" effort="3.348" velocity="4.16174"/>
+    <limit lower="-1.14529" upper="0.740718" effort="9.58188" velocity="4.16174"/>
+    <dynamics damping="2.30237413"/>
   </joint>
   <joint name="LHipRoll" type="revolute">
     <parent link="LPelvis"/>
     <child link="LHip"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.379435" upper="0.79046" effort="3.348" velocity="4.16174"/>
+    <limit lower="-0.379435" upper="0.79046" effort="9.58188" velocity="4.16174"/>
+    <dynamics damping="2.30237413"/>
   </joint>
   <joint name="LHipPitch" type="revolute">
     <parent link="LHip"/>
     <child link="LThigh"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.53589" upper="0.48398" effort="3.023" velocity="6.40239"/>
+    <limit lower="-1.53589" upper="0.48398" effort="6.22846" velocity="6.40239"/>
+    <dynamics damping="0.972827417"/>
   </joint>
   <joint name="LKneePitch" type="revolute">
     <parent link="LThigh"/>
     <child link="LTibia"/>
     <origin xyz="0 0 -0.1" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.0923279" upper="2.11255" effort="3.023" velocity="6.40239"/>
+    <limit lower="-0.0923279" upper="2.11255" effort="6.22846" velocity="6.40239"/>
+    <dynamics damping="0.972827417"/>
   </joint>
   <joint name="LAnklePitch" type="revolute">
     <parent link="LTibia"/>
     <child link="LAnklePitch"/>
     <origin xyz="0 0 -0.1029" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.18944" upper="0.922581" effort="3.023" velocity="6.40239"/>
+    <limit lower="-1.18944" upper="0.922581" effort="6.22846" velocity="6.40239"/>
+    <dynamics damping="0.972827417"/>
   </joint>
   <joint name="LAnkleRoll" type="revolute">
     <parent link="LAnklePitch"/>
     <child link="l_ankle"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.397761" upper="0.768992" effort="3.348" velocity="4.16174"/>
+    <limit lower="-0.397761" upper="0.768992" effort="9.58188" velocity="4.16174"/>
+    <dynamics damping="2.30237413"/>
   </joint>
   <joint name="RHipYawPitch" type="revolute">
     <parent link="torso"/>
@@ -511,70 +519,80 @@
     <child link="RHip"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.79046" upper="0.379435" effort="3.348" velocity="4.16174"/>
+    <limit lower="-0.79046" upper="0.379435" effort="9.58188" velocity="4.16174"/>
+    <dynamics damping="2.30237413"/>
   </joint>
   <joint name="RHipPitch" type="revolute">
     <parent link="RHip"/>
     <child link="RThigh"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.53589" upper="0.48398" effort="3.0226" velocity="6.40239"/>
+    <limit lower="-1.53589" upper="0.48398" effort="6.22846" velocity="6.40239"/>
+    <dynamics damping="0.972827417"/>
   </joint>
   <joint name="RKneePitch" type="revolute">
     <parent link="RThigh"/>
     <child link="RTibia"/>
     <origin xyz="0 0 -0.1" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.0923279" upper="2.11255" effort="3.0226" velocity="6.40239"/>
+    <limit lower="-0.0923279" upper="2.11255" effort="6.22846" velocity="6.40239"/>
+    <dynamics damping="0.972827417"/>
   </joint>
   <joint name="RAnklePitch" type="revolute">
     <parent link="RTibia"/>
     <child link="RAnklePitch"/>
     <origin xyz="0 0 -0.1029" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.1863" upper="0.932006" effort="3.0226" velocity="6.40239"/>
+    <limit lower="-1.1863" upper="0.932006" effort="6.22846" velocity="6.40239"/>
+    <dynamics damping="0.972827417"/>
   </joint>
   <joint name="RAnkleRoll" type="revolute">
     <parent link="RAnklePitch"/>
     <child link="r_ankle"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.768992" upper="0.397761" effort="3.348" velocity="4.16174"/>
+    <limit lower="-0.768992" upper="0.397761" effort="9.58188" velocity="4.16174"/>
+    <dynamics damping="2.30237413"/>
   </joint>
   <joint name="LShoulderPitch" type="revolute">
     <parent link="torso"/>
     <child link="LShoulder"/>
     <origin xyz="0 0.098 0.1" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.08567" upper="2.08567" effort="1.329" velocity="8.26797"/>
+    <limit lower="-2.08567" upper="2.08567" effort="1.8152616" velocity="8.26797"/>
+    <dynamics damping="0.218895043"/>
   </joint>
   <joint name="LShoulderRoll" type="revolute">
     <parent link="LShoulder"/>
     <child link="LBicep"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.314159" upper="1.32645" effort="1.7835" velocity="7.19407"/>
+    <limit lower="-0.314159" upper="1.32645" effort="2.0924976" velocity="7.19407"/>
+    <dynamics damping="0.290862293"/>
   </joint>
   <joint name="LElbowYaw" type="revolute">
     <parent link="LBicep"/>
     <child link="LElbow"/>
     <origin xyz="0.105 0.015 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-2.08567" upper="2.08567" effort="1.547" velocity="8.26797"/>
+    <limit lower="-2.08567" upper="2.08567" effort="1.8152616" velocity="8.26797"/>
+    <dynamics damping="0.218895043"/>
   </joint>
   <joint name="LElbowRoll" type="revolute">
     <parent link="LElbow"/>
     <child link="LForeArm"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.54462" upper="-0.0349066" effort="1.532" velocity="7.19407"/>
+    <limit lower="-1.54462" upper="-0.0349066" effort="2.0924976" velocity="7.19407"/>
+    <dynamics damping="0.290862293"/>
   </joint>
   <joint name="LWristYaw" type="revolute">
     <parent link="LForeArm"/>
     <child link="l_wrist"/>
     <origin xyz="0.05595 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-1.82387" upper="1.82387" effort="0.4075" velocity="24.6229"/>
+    <limit lower="-1.82387" upper="1.82387" effort="0.6113688" velocity="24.6229"/>
+    <dynamics damping="0.0248292745"/>
   </joint>
   <joint name="LHand" type="revolute">
     <parent link="l_wrist"/>
@@ -582,41 +600,47 @@
     <origin xyz="0.05775 0 -0.01231" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="0" upper="1" effort="0.292" velocity="8.33"/>
+    <dynamics damping="0.0350540216"/>
   </joint>
   <joint name="RShoulderPitch" type="revolute">
     <parent link="torso"/>
     <child link="RShoulder"/>
     <origin xyz="0 -0.098 0.1" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.08567" upper="2.08567" effort="1.329" velocity="8.26797"/>
+    <limit lower="-2.08567" upper="2.08567" effort="1.8152616" velocity="8.26797"/>
+    <dynamics damping="0.218895043"/>
   </joint>
   <joint name="RShoulderRoll" type="revolute">
     <parent link="RShoulder"/>
     <child link="RBicep"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.32645" upper="0.314159" effort="1.783" velocity="7.19407"/>
+    <limit lower="-1.32645" upper="0.314159" effort="2.0924976" velocity="7.19407"/>
+    <dynamics damping="0.290862293"/>
   </joint>
   <joint name="RElbowYaw" type="revolute">
     <parent link="RBicep"/>
     <child link="RElbow"/>
     <origin xyz="0.105 -0.015 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-2.08567" upper="2.08567" effort="1.547" velocity="8.26797"/>
+    <limit lower="-2.08567" upper="2.08567" effort="1.8152616" velocity="8.26797"/>
+    <dynamics damping="0.218895043"/>
   </joint>
   <joint name="RElbowRoll" type="revolute">
     <parent link="RElbow"/>
     <child link="RForeArm"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0.0349066" upper="1.54462" effort="1.532" velocity="7.19407"/>
+    <limit lower="0.0349066" upper="1.54462" effort="2.0924976" velocity="7.19407"/>
+    <dynamics damping="0.290862293"/>
   </joint>
   <joint name="RWristYaw" type="revolute">
     <parent link="RForeArm"/>
     <child link="r_wrist"/>
     <origin xyz="0.05595 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-1.82387" upper="1.82387" effort="0.4075" velocity="24.6229"/>
+    <limit lower="-1.82387" upper="1.82387" effort="0.6113688" velocity="24.6229"/>
+    <dynamics damping="0.0248292745"/>
   </joint>
   <joint name="RHand" type="revolute">
     <parent link="r_wrist"/>
@@ -624,6 +648,7 @@
     <origin xyz="0.05775 0 -0.01213" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="0" upper="1" effort="0.292" velocity="8.33"/>
+    <dynamics damping="0.0350540216"/>
   </joint>
   <frame name="gaze" link="Head" xyz="0.05871 0 0.06364" rpy="0 0 0"/>
   <frame name="l_sole" link="l_ankle" xyz="0 0 -0.04511" rpy="0 0 0"/>
