@@ -326,16 +326,17 @@ def _top_level_keys(yaml_load, path: Path) -> list:
 
 def load_scenario(schema: type[T], filename: str | os.PathLike | None = None,
                   scenario_name: str | None = None, scenario_text: str | None = None,
-                  *, overrides: str | None = None, overrides_name: str = "overrides") -> T:
+                  *, overrides: str | None = None, overrides_name: str = "overrides",
+                  defaults: T | None = None) -> T:
     """A scenario loaded as Drake's examples/hardware_sim loads one: the scenario named
     `scenario_name` in the YAML file `filename` (without a name, the whole file is one
-    scenario; without a file, the schema's defaults), then `scenario_text`, a YAML text over
+    scenario; without a file, `defaults` or the schema's own), then `scenario_text`, a YAML text over
     it (`{simulation_duration: 3}`), then `overrides`, one more such text (the CLI's short
     flags). Every step goes through yaml_load_typed: an unknown key or a wrong type is one
     InputError naming where it came from."""
     if scenario_name is not None and filename is None:
         raise InputError("a scenario name needs a scenario file")
-    value = load_yaml_typed(filename, schema, child_name=scenario_name)
+    value = load_yaml_typed(filename, schema, child_name=scenario_name, defaults=defaults)
     for name, text in (("scenario text", scenario_text), (overrides_name, overrides)):
         if text is not None:
             value = load_yaml_typed(None, schema, data=text, defaults=value, data_name=name)

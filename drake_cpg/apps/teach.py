@@ -8,10 +8,10 @@ What is taught (one coupled set sharing one rhythm, `drake_cpg.cpg.layer` names)
 - `load_balance`: (f_L − f_R)/(f_L + f_R) of the straight teacher replayed in simulation.
 Motors that do not move get a network of zero amplitude holding their angle.
 
-The set's metrics record what the default policy mapping needs: the curvature the taught arc
-really walked (`taught_curvature`, 1/m, from a circle fitted to the replayed torso path), the
-straight teacher's simulated speed (`teacher_speed_mps`) and that of the learned CPG itself
-(`cpg_speed_mps`, from a straight walk with the default policy).
+The set's metrics record what the default policy mapping needs, measured on the learned CPG
+itself: the curvature it walks at turn 1 (`taught_curvature`, 1/m, from a circle fitted to a
+calibration arc walked with the heading pathway open) and its straight speed with the default
+policy (`cpg_speed_mps`); and the straight teacher's simulated speed (`teacher_speed_mps`).
 """
 
 # No `from __future__ import annotations`: TeachConfig is loaded by yaml_load_typed.
@@ -26,11 +26,13 @@ from drake_cpg.apps.walk import WalkScenario, run_walk
 from drake_cpg.cpg import network
 from drake_cpg.cpg.layer_readout import LOAD_NETWORK, TURN_PREFIX
 from drake_cpg.cpg.learning import TwoStageConfig
+from drake_cpg.cpg.policy import Policy
 from drake_cpg.cpg.signals import TeachingSignal, make_signal
 from drake_cpg.cpg.train import LearnResult, learn_two_stage
 from drake_cpg.errors import InputError
-from drake_cpg.gait.params import GaitParams, arc_params
+from drake_cpg.gait.params import GaitParams, arc_params, basic_gait
 from drake_cpg.gait.teacher import GaitPeriod, make_teacher_gait
+from drake_cpg.hldu.paths import PathSpec
 from drake_cpg.io import require_finite
 from drake_cpg.nao.joints import MOTORS, mirror
 from drake_cpg.sim.runtime import progress_bar
@@ -43,7 +45,7 @@ STILL_RAD = 1e-4  # a motor whose angle spans less than this over the period doe
 class TeachConfig:
     """How the default CPG is taught."""
 
-    gait: GaitParams = field(default_factory=lambda: GaitParams(num_steps=24))
+    gait: GaitParams = field(default_factory=lambda: basic_gait(num_steps=24))
     # Radius of the taught left arc (m): the `turn` network's pattern.
     turn_radius: float = 1.0
     # 1 % per joint (the layer must match its teacher within 3 %) and at most 10 harmonics
@@ -54,6 +56,11 @@ class TeachConfig:
     max_periods: float = 200.0
     # The straight CPG walk that measures the learned gait's speed (s).
     calibration_walk_s: float = 10.0
+
+    @staticmethod
+    def for_gait(name: str) -> "TeachConfig":
+        """The configuration that teaches the basic gait `name` (gait.params.BASIC_GAITS)."""
+        return TeachConfig(gait=basic_gait(name, num_steps=24))
 
     def validate(self) -> None:
         self.gait.validate()
@@ -105,13 +112,10 @@ def _teach(config: TeachConfig, say, progress: bool | None) -> TeachResult:
     period, arc_period = straight.period(), arc.period()
     if abs(period.start - arc_period.start) > 1e-9:
         raise InputError("the straight and arc teachers' periods are not aligned")
-    say("replaying both teachers in simulation")
-    replay_s = period.start + period.duration + 0.1
-    run = replay_teacher(straight, duration=replay_s)
-    arc_run = replay_teacher(arc, duration=arc.times[-1])
-    for name, r in (("straight", run), ("arc", arc_run)):
-        if r.summary["fell"]:
-            raise InputError(f"the {name} teacher gait falls in simulation; cannot teach it")
+    say("replaying the straight teacher in simulation")
+    run = replay_teacher(straight, duration=period.start + period.duration + 0.1)
+    if run.summary["fell"]:
+        raise InputError("the straight teacher gait falls in simulation; cannot teach it")
     balance = np.interp(period.start + period.t, run.logs.t, load_balance(
         run.logs["foot_forces"]))
 
@@ -139,20 +143,15 @@ def _teach(config: TeachConfig, say, progress: bool | None) -> TeachResult:
                 name=m, offset=float(period.angles[0, j]), neurons=[network.Neuron(1.0, 0.0,
                                                                                    0.0)]))
             net.couplings.append(network.Coupling(source=0, target=len(net.networks) - 1))
-    taught_radius = arc_run.summary["fitted_radius_m"]
     net.metrics.update({
         "teacher_speed_mps": float(run.summary["forward_speed_mps"]),
-        "taught_curvature": 1.0 / float(taught_radius),
+        "taught_curvature": 1.0 / config.turn_radius,  # the plan's, until measured below
         "requested_turn_radius_m": float(config.turn_radius),
         "gait_period_s": float(period.duration),
     })
     network.validate(net)
-    say("walking the learned CPG to measure its speed")
-    walk = run_walk(WalkScenario(simulation_duration=config.calibration_walk_s), net=net,
-                    progress=progress)
-    if walk.summary["fell"]:
-        raise InputError("the learned CPG falls walking straight; not saving it")
-    net.metrics["cpg_speed_mps"] = float(walk.summary["forward_speed_mps"])
+    say("walking the learned CPG: the arc it turns, its speed")
+    taught_radius = _calibrate(net, config, progress)
     errors = dict(zip(names, map(float, learned.errors), strict=True))
     summary = {
         "frequency_hz": learned.frequency_hz,
@@ -167,3 +166,25 @@ def _teach(config: TeachConfig, say, progress: bool | None) -> TeachResult:
         "wall_s": time.perf_counter() - wall,
     }
     return TeachResult(net, period, signal, learned, errors, summary)
+
+
+def _calibrate(net: network.LcpgnnSet, config: TeachConfig, progress) -> float:
+    """Walks the learned set and records in its metrics what the MLR's mapping needs: the
+    curvature it walks at turn 1 with the heading pathway open (`taught_curvature`, from the
+    circle fitted to a left arc of turn_radius), then its straight speed (`cpg_speed_mps`).
+    Returns the fitted radius (m). The CPG is measured rather than its teacher's open-loop
+    replay: that is what the mapping drives, and the replay's arcs wander (docs/gait.md)."""
+    arc = run_walk(WalkScenario(
+        path=PathSpec(kind="arc", radius=config.turn_radius, turn="left"),
+        policy=Policy(turn=1.0, heading_gain=0.0), use_default_turn=False,
+        simulation_duration=config.calibration_walk_s), net=net, progress=progress)
+    if arc.summary["fell"]:
+        raise InputError("the learned CPG falls walking its taught arc; not saving it")
+    radius = float(arc.summary["fitted_radius_m"])
+    net.metrics["taught_curvature"] = 1.0 / radius
+    walk = run_walk(WalkScenario(simulation_duration=config.calibration_walk_s), net=net,
+                    progress=progress)
+    if walk.summary["fell"]:
+        raise InputError("the learned CPG falls walking straight; not saving it")
+    net.metrics["cpg_speed_mps"] = float(walk.summary["forward_speed_mps"])
+    return radius

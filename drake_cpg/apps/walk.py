@@ -78,7 +78,8 @@ class WalkScenario:
     # step); false: the continuous system integrated by the Simulator (the reference, and
     # the one to linearise). Both give the same targets (docs/walking.md).
     cpg_discrete: bool = True
-    # The learned CPG network set (YAML); empty: the packaged default.
+    # The CPG network set: a packaged basic gait by name (slow, default, fast) or a learned
+    # set's YAML file; empty: the default.
     cpg_network: str = ""
     # The gait's onset (s): the oscillations ramp up from the mean posture.
     onset_s: float = 1.0

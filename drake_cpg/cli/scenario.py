@@ -74,13 +74,14 @@ def flag_text(args, shorthands: tuple[Shorthand, ...]) -> str | None:
     return yaml_dump(tree) if tree else None
 
 
-def load_from_args(args, schema, shorthands: tuple[Shorthand, ...] = ()):
-    """The scenario (an instance of `schema`) that the arguments describe (module docstring);
-    not yet validated."""
+def load_from_args(args, schema, shorthands: tuple[Shorthand, ...] = (), defaults=None):
+    """The scenario (an instance of `schema`, over `defaults` if given) that the arguments
+    describe (module docstring); not yet validated."""
     from drake_cpg.io import load_scenario
 
     return load_scenario(schema, args.scenario_file, args.scenario_name, args.scenario_text,
-                         overrides=flag_text(args, shorthands), overrides_name="flags")
+                         overrides=flag_text(args, shorthands), overrides_name="flags",
+                         defaults=defaults)
 
 
 def prefixed(prefix: str, shorthands: tuple[Shorthand, ...]) -> tuple[Shorthand, ...]:

@@ -10,9 +10,13 @@ def add_parser(sub) -> None:
                        description="Plan the teacher gaits (straight and a left arc), replay "
                        "them, and learn one gait period of their joint trajectories with the "
                        "two-stage algorithm. Without --out, rewrites the packaged default.")
-    scenario.add_scenario_args(p, "TeachConfig (gait, turn radius, learning)")
+    p.add_argument("--gait", metavar="NAME", default="default",
+                   help="the teacher's basic gait to teach: slow, default or fast "
+                        "(docs/gait.md; default: default)")
+    scenario.add_scenario_args(p, "TeachConfig (gait, turn radius, learning), over the basic "
+                               "gait's")
     p.add_argument("--out", metavar="NET.yaml", help="network file to write "
-                   "(default: the packaged default CPG)")
+                   "(default: the basic gait's packaged CPG)")
     p.add_argument("--plot", metavar="OUT.png", help="teaching vs regenerated trajectories")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line")
     p.set_defaults(func=run)
@@ -25,9 +29,9 @@ def run(args) -> int:
 
     check_output_path(args.plot, ".png", "--plot")
     check_output_path(args.out, ".yaml", "--out")
-    config = scenario.load_from_args(args, TeachConfig)
+    config = scenario.load_from_args(args, TeachConfig, defaults=TeachConfig.for_gait(args.gait))
     result = teach(config)
-    out = Path(args.out) if args.out else persistence.default_network_path()
+    out = Path(args.out) if args.out else persistence.packaged_network_path(args.gait)
     persistence.save(result.network, out)
     if args.plot:
         from drake_cpg.cpg.plotting import learning_figure

@@ -32,17 +32,37 @@ from drake_cpg.errors import InputError
 from drake_cpg.io import atomic_write, load_yaml_typed
 
 MAX_FILE_BYTES = 8 * 1024 * 1024
-# The walking CPG taught from the teacher gait (`drake-cpg teach` writes it): package data.
-DEFAULT_NETWORK = "data/default_cpg.yaml"
+# The walking CPGs taught from the teacher's basic gaits (`drake-cpg teach --gait NAME` writes
+# data/NAME_cpg.yaml; drake_cpg.gait.params.BASIC_GAITS): package data.
+PACKAGED = "data/{}_cpg.yaml"
+
+
+def packaged_networks() -> list[str]:
+    """Names of the packaged walking CPGs."""
+    data = resources.files("drake_cpg").joinpath("data")
+    return sorted(p.name[:-len("_cpg.yaml")] for p in data.iterdir()
+                  if p.name.endswith("_cpg.yaml"))
+
+
+def packaged_network_path(name: str = "default") -> Path:
+    """Where the packaged walking CPG of the basic gait `name` is (or is written)."""
+    return Path(str(resources.files("drake_cpg").joinpath(PACKAGED.format(name))))
 
 
 def default_network_path() -> Path:
-    return Path(str(resources.files("drake_cpg").joinpath(DEFAULT_NETWORK)))
+    return packaged_network_path("default")
 
 
 def load_network(path: str | os.PathLike = "") -> LcpgnnSet:
-    """A set from `path`, or the packaged walking CPG when path is empty."""
-    return load(path or default_network_path())
+    """A set from the file `path`, or the packaged walking CPG of that name (a bare name such
+    as slow, default, fast; empty: the default)."""
+    name = str(path) or "default"
+    if not Path(name).is_file() and os.sep not in name and not name.endswith((".yaml", ".yml")):
+        if name not in packaged_networks():
+            raise InputError(f"no packaged CPG named {name!r} (packaged: "
+                             f"{', '.join(packaged_networks())}; or give a network file)")
+        return load(packaged_network_path(name))
+    return load(path)
 
 
 def dumps(net: LcpgnnSet) -> str:

@@ -125,6 +125,19 @@ def min_jerk(tau: np.ndarray) -> np.ndarray:
     return tau**3 * (10 - 15 * tau + 6 * tau**2)
 
 
+def cruise_min_jerk(tau: np.ndarray, cruise: float = 0.0) -> np.ndarray:
+    """0 → 1 at a constant rate over the middle `cruise` fraction of [0, 1], reached and left
+    by the two halves of a min-jerk profile (zero rate and acceleration at both ends): the
+    peak rate falls from min-jerk's 1.875 (cruise 0, which is `min_jerk` itself) to 1.30 at
+    cruise 0.5, which keeps a quick swing within the motors' speed."""
+    tau = np.clip(tau, 0.0, 1.0)
+    a = 0.5 * (1.0 - cruise)  # each ramp's length
+    k = 1.0 / (2 * a + 1.875 * (1.0 - 2 * a))  # ramps' scale; the cruise rate is 1.875 k
+    rise = k * 2 * a * min_jerk(np.minimum(tau, a) / (2 * a))
+    fall = 1.0 - k * 2 * a * min_jerk(np.minimum(1.0 - tau, a) / (2 * a))
+    return np.where(tau <= a, rise, np.where(tau >= 1.0 - a, fall, k * a + 1.875 * k * (tau - a)))
+
+
 def lift(tau: np.ndarray) -> np.ndarray:
     """0 → 1 → 0 bump, zero rate at both ends; quadratic at the ends, so the sole rises faster
     than the cubic min-jerk advance and the toe does not scuff."""
@@ -133,12 +146,14 @@ def lift(tau: np.ndarray) -> np.ndarray:
 
 
 def foot_trajectories(steps: Footsteps, timing: Timing, t: np.ndarray, swing_height: float,
-                      landing: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                      landing: float = 0.0, cruise: float = 0.0
+                      ) -> tuple[np.ndarray, np.ndarray]:
     """Sole positions (len(t), 2, 3) (m) and yaws (len(t), 2) (rad) of both feet at times t.
 
     The swing sole's advance and turn end `landing` (a fraction of the single support) before
     touchdown: it then comes down vertically, which keeps it from sliding and pivoting as it
-    lands."""
+    lands. The advance cruises at a constant rate over its middle `cruise` fraction
+    (`cruise_min_jerk`)."""
     n = steps.num_steps
     poses = steps.stance_poses()
     t0 = timing.step_start(n)
@@ -148,7 +163,7 @@ def foot_trajectories(steps: Footsteps, timing: Timing, t: np.ndarray, swing_hei
     tau = np.where(k >= 0, (t - t0[np.maximum(k, 0)] - timing.double_support) / single, 0.0)
     before = poses[k + 1 - (k >= 0)]  # (len(t), 2, 3): feet at the start of step k
     after = poses[k + 1]  # feet at its end
-    s = min_jerk(tau / (1.0 - landing))[:, None]
+    s = cruise_min_jerk(tau / (1.0 - landing), cruise)[:, None]
     dyaw = np.angle(np.exp(1j * (after[..., 2] - before[..., 2])))
     xy = before[..., :2] + s[..., None] * (after[..., :2] - before[..., :2])
     yaw = before[..., 2] + min_jerk(tau)[:, None] * dyaw

@@ -41,6 +41,10 @@ class GaitParams:
     # only comes down (dimensionless, 0–0.5). Long steps fall without it; more than about 0.2
     # under-turns arcs (docs/gait.md); 0 lands while still moving.
     landing_ratio: float = 0.12
+    # Middle fraction of the swing sole's advance made at a constant rate (dimensionless,
+    # 0–0.8): 0 is a min-jerk advance; 0.5 lowers its peak rate, and the swing hip's, by 30 %
+    # (drake_cpg.gait.footsteps.cruise_min_jerk).
+    swing_cruise: float = 0.0
     # ZMP reference forward of the stance sole origin (the ankle), in the sole frame (m).
     zmp_offset_x: float = 0.015
     # ZMP reference inward of the stance sole origin (towards the other foot) (m).
@@ -69,6 +73,7 @@ class GaitParams:
         require_finite("double_support_ratio", self.double_support_ratio, lo=0.05, hi=0.9)
         require_finite("swing_height", self.swing_height, nonnegative=True, hi=0.1)
         require_finite("landing_ratio", self.landing_ratio, nonnegative=True, hi=0.5)
+        require_finite("swing_cruise", self.swing_cruise, nonnegative=True, hi=0.8)
         require_finite("zmp_offset_x", self.zmp_offset_x, lo=-0.05, hi=0.07)
         require_finite("zmp_offset_y", self.zmp_offset_y, lo=-0.03, hi=0.04)
         require_finite("num_steps", self.num_steps, lo=1, hi=10000)
@@ -100,3 +105,21 @@ def arc_params(radius: float, base: GaitParams | None = None) -> GaitParams:
     if radius == 0:
         raise InputError("radius must be nonzero (+ left, - right)")
     return dataclasses.replace(base or GaitParams(), curvature=1.0 / radius)
+
+
+# The teacher's basic gaits, slow to fast (docs/gait.md, "Basic gaits"): the fields each sets
+# over GaitParams' defaults (the default gait). Each walks within the motors' speed and is
+# taught to a packaged CPG (`drake-cpg teach --gait NAME`, `drake-cpg walk --cpg NAME`).
+BASIC_GAITS: dict[str, dict[str, float]] = {
+    "slow": {"step_period": 0.45, "step_length": 0.045, "double_support_ratio": 0.2},
+    "default": {},
+    "fast": {},
+}
+
+
+def basic_gait(name: str = "default", **fields) -> GaitParams:
+    """The basic gait `name` (BASIC_GAITS), with `fields` set over it."""
+    if name not in BASIC_GAITS:
+        raise InputError(f"no basic gait named {name!r} (one of {', '.join(BASIC_GAITS)})")
+    return GaitParams(**{**BASIC_GAITS[name], **fields})
+

@@ -137,7 +137,7 @@ def make_teacher_gait(params: GaitParams | None = None) -> TeacherGait:
     states, zmp = track_zmp(zmp_ref, dt, params.com_height, params.preview_horizon)
     com = np.column_stack([states[:, 0], np.full(len(t), params.com_height)])
     feet, feet_yaw = foot_trajectories(steps, timing, t, params.swing_height,
-                                       params.landing_ratio)
+                                       params.landing_ratio, params.swing_cruise)
     shoulders = arm_swing(feet, feet_yaw, params.step_length, params.arm_swing)
 
     ik = NaoIk()
