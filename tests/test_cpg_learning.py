@@ -142,3 +142,24 @@ def test_config_checks():
         learning.check_config(learning.TwoStageConfig(eta=-1.0))
     with pytest.raises(InputError, match="neurons"):
         pcpg.check_config(pcpg.PcpgConfig(neurons=0))
+
+
+def test_a_network_fitted_to_the_rhythms_phase_regenerates_it_in_the_set():
+    # What teach does with the foot loading a walk measures against its logged rhythm phase:
+    # a wrong sign or offset convention would regenerate the wave shifted or mirrored.
+    from drake_cpg.cpg import network
+
+    omega = 2 * math.pi * 1.2
+    root = network.OutputNetwork(name="root", neurons=[network.Neuron(1.0, 0.3, 0.0),
+                                                       network.Neuron(2.0, 0.1, 0.7)])
+    theta = np.random.default_rng(3).uniform(-math.pi, math.pi, 3000)
+
+    def wave(th):
+        return 0.2 + 0.5 * np.cos(th - 1.1) + 0.25 * np.cos(3 * th + 0.4)
+
+    fitted, offset, error = train.fit_to_rhythm("load", theta, wave(theta), 4)
+    assert error < 1e-12
+    net = network.network_set(omega, [root, fitted])
+    net.couplings[0].phase_offset = offset
+    t, q = train.regenerate(net)
+    assert q[1] == pytest.approx(wave(omega * t), abs=1e-6)

@@ -5,8 +5,10 @@ What is taught (one coupled set sharing one rhythm, `drake_cpg.cpg.layer` names)
 - every motor that moves in the straight teacher gait: its angle over the period (rad);
 - `turn:<motor>`: for every motor that moves differently on the taught left arc, its angle
   there minus on the straight walk (rad);
-- `load_balance`: (f_L − f_R)/(f_L + f_R) of the straight teacher replayed in simulation.
-Motors that do not move get a network of zero amplitude holding their angle.
+- `load_balance`: (f_L − f_R)/(f_L + f_R) against the rhythm's phase, measured on the learned
+  CPG's own straight walk (its feet → rhythm pathway open) and fitted by least squares.
+Motors that do not move get a network of zero amplitude holding their angle. Nothing of the
+teacher is simulated: its plan is what is taught.
 
 The set's metrics record what the default policy mapping needs, measured on the learned CPG
 itself: the curvature it walks at turn 1 (`taught_curvature`, 1/m, from a circle fitted to a
@@ -21,14 +23,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from drake_cpg.apps.replay import replay_teacher
 from drake_cpg.apps.walk import WalkScenario, run_walk
 from drake_cpg.cpg import network
 from drake_cpg.cpg.layer_readout import LOAD_NETWORK, TURN_PREFIX
 from drake_cpg.cpg.learning import TwoStageConfig
 from drake_cpg.cpg.policy import Policy
 from drake_cpg.cpg.signals import TeachingSignal, make_signal
-from drake_cpg.cpg.train import LearnResult, learn_two_stage
+from drake_cpg.cpg.train import LearnResult, fit_to_rhythm, learn_two_stage
 from drake_cpg.errors import InputError
 from drake_cpg.gait.params import GaitParams, arc_params, basic_gait
 from drake_cpg.gait.teacher import GaitPeriod, make_teacher_gait
@@ -112,21 +113,13 @@ def _teach(config: TeachConfig, say, progress: bool | None) -> TeachResult:
     period, arc_period = straight.period(), arc.period()
     if abs(period.start - arc_period.start) > 1e-9:
         raise InputError("the straight and arc teachers' periods are not aligned")
-    say("replaying the straight teacher in simulation")
-    run = replay_teacher(straight, duration=period.start + period.duration + 0.1)
-    if run.summary["fell"]:
-        raise InputError("the straight teacher gait falls in simulation; cannot teach it")
-    balance = np.interp(period.start + period.t, run.logs.t, load_balance(
-        run.logs["foot_forces"]))
-
     moving = [j for j, m in enumerate(MOTORS) if np.ptp(period.angles[:, j]) > STILL_RAD]
     delta = arc_period.angles - period.angles
     turning = [j for j in range(len(MOTORS)) if np.ptp(delta[:, j]) > STILL_RAD]
     # A turn pattern needs its mirror motor's for the right turns.
     turning = sorted(set(turning) | {MOTORS.index(mirror(MOTORS[j])[0]) for j in turning})
-    names = ([MOTORS[j] for j in moving] + [TURN_PREFIX + MOTORS[j] for j in turning]
-             + [LOAD_NETWORK])
-    values = np.vstack([period.angles[:, moving].T, delta[:, turning].T, balance])
+    names = [MOTORS[j] for j in moving] + [TURN_PREFIX + MOTORS[j] for j in turning]
+    values = np.vstack([period.angles[:, moving].T, delta[:, turning].T])
     say(f"learning {len(names)} networks (two-stage)")
     # The learner wants a recording of several periods (it finds the period itself): the
     # periodic teaching signal three times over.
@@ -143,14 +136,17 @@ def _teach(config: TeachConfig, say, progress: bool | None) -> TeachResult:
                 name=m, offset=float(period.angles[0, j]), neurons=[network.Neuron(1.0, 0.0,
                                                                                    0.0)]))
             net.couplings.append(network.Coupling(source=0, target=len(net.networks) - 1))
+    net.networks.append(network.OutputNetwork(name=LOAD_NETWORK, neurons=[network.Neuron()]))
+    net.couplings.append(network.Coupling(source=0, target=len(net.networks) - 1))
     net.metrics.update({
-        "teacher_speed_mps": float(run.summary["forward_speed_mps"]),
+        "planned_speed_mps": config.gait.step_length / config.gait.step_period,
         "taught_curvature": 1.0 / config.turn_radius,  # the plan's, until measured below
         "requested_turn_radius_m": float(config.turn_radius),
         "gait_period_s": float(period.duration),
     })
     network.validate(net)
-    say("walking the learned CPG: the arc it turns, its speed")
+    say("walking the learned CPG: its foot loading, the arc it turns, its speed")
+    load_error = _learn_load_balance(net, config, learned.extras["neurons"], progress)
     taught_radius = _calibrate(net, config, progress)
     errors = dict(zip(names, map(float, learned.errors), strict=True))
     summary = {
@@ -160,12 +156,37 @@ def _teach(config: TeachConfig, say, progress: bool | None) -> TeachResult:
         "neurons": int(sum(len(n.neurons) for n in net.networks)),
         "max_relative_rms_error": max(errors.values()),
         "worst_column": max(errors, key=errors.get),
-        "teacher_speed_mps": net.metrics["teacher_speed_mps"],
+        "load_balance_error": load_error,
+        "planned_speed_mps": net.metrics["planned_speed_mps"],
         "cpg_speed_mps": net.metrics["cpg_speed_mps"],
         "taught_radius_m": float(taught_radius),
         "wall_s": time.perf_counter() - wall,
     }
     return TeachResult(net, period, signal, learned, errors, summary)
+
+
+def _learn_load_balance(net: network.LcpgnnSet, config: TeachConfig, neurons: int,
+                        progress) -> float:
+    """Teaches the set's `load_balance` network the foot loading that its own straight walk
+    produces at each phase of the rhythm: a walk with the feet → rhythm pathway open, its
+    load balance against the rhythm's phase θ fitted by least squares with `neurons`
+    harmonics (the phases the rhythm locks to are then those at which the body really loads
+    its feet; an open-loop replay of the teacher measured them before, and a quick teacher
+    falls open loop). Returns the fit's relative RMS residual."""
+    walk = run_walk(WalkScenario(policy=Policy(phase_reset_gain=0.0),
+                                 simulation_duration=config.calibration_walk_s),
+                    net=net, progress=progress)
+    if walk.summary["fell"]:
+        raise InputError("the learned CPG falls walking straight; not saving it")
+    logs = walk.logs
+    steady = logs.t >= min(2.0, logs.t[-1] / 2)  # the onset (1 s) and its transient over
+    index = net.names.index(LOAD_NETWORK)
+    net.networks[index], offset, error = fit_to_rhythm(
+        LOAD_NETWORK, logs["rhythm_phase"][steady, 0],
+        load_balance(logs["foot_forces"][steady]), neurons)
+    next(c for c in net.couplings if c.target == index).phase_offset = offset
+    network.validate(net)
+    return error
 
 
 def _calibrate(net: network.LcpgnnSet, config: TeachConfig, progress) -> float:

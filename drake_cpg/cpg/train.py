@@ -210,6 +210,25 @@ def _lattice_set(p: np.ndarray, omega0: float, names: list[str],
     return network.network_set(omega0, nets, offsets, method="two-stage", oscillator=osc)
 
 
+def fit_to_rhythm(name: str, theta: np.ndarray, values: np.ndarray, neurons: int
+                  ) -> tuple[network.OutputNetwork, float, float]:
+    """A network of `neurons` harmonics of a set's rhythm that outputs `values` (T,) sampled at
+    the rhythm's phases `theta` (T,) rad (the root network's first neuron; a walk logs it as
+    rhythm_phase), by least squares: Q(θ) = offset + Σ α_k cos(kθ − φ_k). Returns the network,
+    the phase offset of its coupling to the root (φ_1: its neuron 0 lags the root by it, and
+    each neuron's bias is its phase beyond k times that) and the fit's relative RMS residual."""
+    weights = np.full(theta.size, 1.0 / theta.size)
+    p = learning.batch_least_squares(theta, values[None, :], weights, neurons)
+    offset, alpha, phi = (a[0] for a in learning.to_amplitude_phase(p))
+    k = np.arange(1, neurons + 1)
+    bias = np.angle(np.exp(1j * (phi - k * phi[0])))
+    net = network.OutputNetwork(name=name, offset=float(offset), neurons=[
+        network.Neuron(float(kk), float(a), float(b)) for kk, a, b in zip(k, alpha, bias,
+                                                                           strict=True)])
+    error = float(learning.residual(theta, values[None, :], weights, p)[0])
+    return net, float(np.angle(np.exp(1j * phi[0]))), error
+
+
 def learn_two_stage(signal: TeachingSignal, cfg: learning.TwoStageConfig | None = None,
                     max_periods: float = 200.0) -> LearnResult:
     """Two-stage learning (learning.py) of all columns as one set sharing a rhythm: stage 1

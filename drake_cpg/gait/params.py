@@ -18,15 +18,15 @@ class GaitParams:
     Every step advances the walking line by step_length and turns it by
     curvature·step_length rad; the last step closes the feet side by side.
 
-    The defaults keep the motors near NAO's velocity limits (the straight walk peaks at 1.03×
-    the hip pitch limit): long, low, quick-landing steps (docs/gait.md, "Within the motor
-    limits"). Quicker steps walk faster but need up to twice the motors' speed.
+    The defaults are the default basic gait (BASIC_GAITS): long, low steps whose plan asks
+    the motors for at most 0.83× their no-load speed straight and 0.94× on an arc of 0.5 m, so
+    the CPG walk keeps within the DC motors on every arc (docs/gait.md, "Basic gaits").
     """
 
     # Advance of the walking line per step (m); one stride (same foot) is two steps.
     step_length: float = 0.07
     # Duration of one step (s): double support, then single support while one foot swings.
-    step_period: float = 0.38
+    step_period: float = 0.42
     # Lateral distance between the two sole centres (m).
     step_width: float = 0.10
     # Height of the whole-body centre of mass above the ground (m), the LIPM height.
@@ -36,11 +36,11 @@ class GaitParams:
     # Fraction of each step spent on both feet (dimensionless, 0–0.9).
     double_support_ratio: float = 0.10
     # Peak lift of the swing sole above the ground (m).
-    swing_height: float = 0.015
+    swing_height: float = 0.012
     # Last fraction of the single support in which the swing sole, already over its footstep,
     # only comes down (dimensionless, 0–0.5). Long steps fall without it; more than about 0.2
     # under-turns arcs (docs/gait.md); 0 lands while still moving.
-    landing_ratio: float = 0.12
+    landing_ratio: float = 0.06
     # Middle fraction of the swing sole's advance made at a constant rate (dimensionless,
     # 0–0.8): 0 is a min-jerk advance; 0.5 lowers its peak rate, and the swing hip's, by 30 %
     # (drake_cpg.gait.footsteps.cruise_min_jerk).

@@ -77,16 +77,16 @@ class TeacherGait:
         return CubicSpline(self.times, self.motor_angles, bc_type="clamped")
 
     def period(self) -> GaitPeriod:
-        """Two steps late in the walk, starting as the right foot's step does, that neither the
-        start nor (within the preview horizon) the closing step reaches: the CPG's teaching
-        signals."""
+        """Two steps, starting as the right foot's step does, as soon as the start's transient
+        has decayed (six steps in: periodic to 1e-6–1e-5 rad) and before the closing step's
+        preview reaches them: the CPG's teaching signals. Early, so that a replay of the
+        teacher measures them before an open-loop walk has drifted."""
         p, n = self.params, self.footsteps.num_steps
-        # 0-based index of the period's first step: even (a right step), its end plus the
-        # preview horizon before the closing step (index n − 1).
-        k = n - 3 - int(np.ceil(p.preview_horizon / p.step_period - 1e-9))
-        k -= k % 2
-        if k < 6:  # the start's transient has decayed after six steps
-            need = 9 + int(np.ceil(p.preview_horizon / p.step_period - 1e-9))
+        # 0-based index of the period's first step (even: a right step); its end plus the
+        # preview horizon must come before the closing step (index n − 1).
+        k = 6
+        need = k + 3 + int(np.ceil(p.preview_horizon / p.step_period - 1e-9))
+        if n < need:
             raise InputError(f"a steady-state gait period needs num_steps >= {need}, got {n}")
         T = 2 * self.params.step_period
         count = int(round(T / self.params.sample_period)) + 1

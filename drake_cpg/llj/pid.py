@@ -59,6 +59,9 @@ class LljConfig:
     # "implicit_pd" or "explicit" (see the module docstring).
     mode: str = "implicit_pd"
     legs: PidGains = field(default_factory=PidGains)
+    # Hip and ankle roll, which carry the lateral sway: more damping than the other leg
+    # joints (docs/llj.md, "Gains").
+    leg_roll: PidGains = field(default_factory=lambda: PidGains(kd=8.0))
     arms: PidGains = field(default_factory=lambda: PidGains(kp=30.0, kd=1.0, ki=10.0))
     head: PidGains = field(default_factory=lambda: PidGains(kp=20.0, kd=1.0, ki=5.0))
     overrides: dict[str, PidGains] = field(default_factory=dict)
@@ -72,8 +75,8 @@ class LljConfig:
         unknown = sorted(set(self.overrides) - set(MOTORS))
         if unknown:
             raise InputError(f"llj.overrides: unknown motor(s) {', '.join(unknown)}")
-        for name, g in [("legs", self.legs), ("arms", self.arms), ("head", self.head),
-                        *self.overrides.items()]:
+        for name, g in [("legs", self.legs), ("leg_roll", self.leg_roll), ("arms", self.arms),
+                        ("head", self.head), *self.overrides.items()]:
             for k in ("kp", "kd", "ki"):
                 require_finite(f"llj.{name}.{k}", getattr(g, k), nonnegative=True)
         require_finite("llj.anti_windup_rate", self.anti_windup_rate, nonnegative=True)
@@ -87,6 +90,8 @@ class LljConfig:
     def _limb(self, motor: str) -> PidGains:
         if motor.startswith("Head"):
             return self.head
+        if motor.endswith(("HipRoll", "AnkleRoll")):
+            return self.leg_roll
         if any(p in motor for p in ("Hip", "Knee", "Ankle")):
             return self.legs
         return self.arms
