@@ -20,7 +20,8 @@ from drake_cpg.bench import Section
 from drake_cpg.nao.disturbances import DIRECTIONS
 from drake_cpg.sim.runtime import progress_bar
 
-SEEDS = (0, 1, 2)
+# Five seeds: a margin that holds on the seeds it was tuned on only (0–2) is not one.
+SEEDS = (0, 1, 2, 3, 4)
 
 
 def _push(direction: str):
@@ -43,10 +44,10 @@ def _rough(s, value, seed):
                                           roughness_m=value / 1000, seed=seed)
 
 
-def _noise(field: str, scale: float = 1.0):
+def _noise(field: str, scale: float = 1.0, **fixed):
     def apply(s, value, seed):
         s.sensor_noise = dataclasses.replace(s.sensor_noise, seed=seed,
-                                             **{field: value * scale})
+                                             **{field: value * scale}, **fixed)
     return apply
 
 
@@ -76,6 +77,8 @@ LADDERS = (
     Ladder("friction μ", (0.8, 0.6, 0.4, 0.3, 0.2), _friction, False),
     Ladder("roughness (mm)", (2.5, 5.0, 7.5, 10.0), _rough, True),
     Ladder("gyro noise (rad/s)", (0.01, 0.02, 0.05, 0.1, 0.2), _noise("gyro_radps"), True),
+    Ladder("gyro noise, readings 20 ms late (rad/s)", (0.01, 0.02, 0.05, 0.1, 0.2),
+           _noise("gyro_radps", delay_s=0.02), True),
     Ladder("FSR noise (N)", (0.5, 1.0, 2.0, 5.0, 10.0), _noise("fsr_N"), True),
     Ladder("sensor delay (ms)", (10.0, 20.0, 30.0, 40.0, 60.0), _noise("delay_s", 1e-3),
            False),

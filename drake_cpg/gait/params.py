@@ -111,7 +111,7 @@ def arc_params(radius: float, base: GaitParams | None = None) -> GaitParams:
 # over GaitParams' defaults (the default gait). Each walks within the motors' speed and is
 # taught to a packaged CPG (`drake-cpg teach --gait NAME`, `drake-cpg walk --cpg NAME`).
 BASIC_GAITS: dict[str, dict[str, float]] = {
-    "slow": {"step_period": 0.45, "step_length": 0.045, "double_support_ratio": 0.2},
+    "slow": {"step_period": 0.5, "step_length": 0.05, "double_support_ratio": 0.15},
     "default": {},
     "fast": {},
 }
