@@ -15,7 +15,8 @@ def test_short_replay_walks_forward_from_the_gaits_first_frame():
     r = replay_teacher(gait, duration=3.0)
     s = r.summary
     assert not s["fell"]
-    assert s["distance_m"] > 0.25 and s["forward_speed_mps"] > 0.15
+    # Open loop it walks most of its plan (the DC motors lag its fastest swings).
+    assert s["distance_m"] > 0.25 and s["forward_speed_mps"] > 0.7 * s["planned_speed_mps"]
     assert abs(s["final_pose"][1]) < 0.05
     # The plant starts where the gait does: at rest on the first frame, tracking it.
     n = len(MOTORS)

@@ -49,7 +49,7 @@ def test_teach_regenerates_the_packaged_network():
 
 
 TINY = """gait: {num_steps: 14}
-calibration_walk_s: 2.0
+calibration_walk_s: 3.0
 max_periods: 20
 learning: {error_target: 0.03, max_neurons: 4}
 """
@@ -63,7 +63,7 @@ def test_teach_cli_at_tiny_settings_writes_a_network_the_walk_runs(tmp_path, cap
     out = capsys.readouterr()
     summary = json.loads(out.out.strip().splitlines()[-1])  # progress went to stderr
     assert summary["out"] == str(net) and summary["neurons"] > len(MOTORS)
-    assert 1.2 < summary["frequency_hz"] < 1.45  # the teacher's 0.76 s gait period
+    assert 1.1 < summary["frequency_hz"] < 1.3  # the teacher's 0.84 s gait period
     taught = load_network(net)
     assert taught.metrics["cpg_speed_mps"] > 0.1 and 0.5 < summary["taught_radius_m"] < 2.0
     assert default_network_path().read_bytes() == packaged  # --out leaves the default alone

@@ -10,7 +10,7 @@ import pytest
 from drake_cpg.apps.walk import MakeWalkingDiagram, WalkScenario, run_walk
 from drake_cpg.cli import main
 from drake_cpg.cpg.layer_readout import LOAD_NETWORK, TURN_MOTOR, TURN_PREFIX
-from drake_cpg.cpg.persistence import load_network
+from drake_cpg.cpg.persistence import load_network, packaged_networks
 from drake_cpg.cpg.policy import NAMES, Policy
 from drake_cpg.errors import InputError
 from drake_cpg.hldu.paths import PathSpec
@@ -20,11 +20,17 @@ from drake_cpg.nao.joints import MOTORS
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def test_packaged_network_is_complete():
-    net = load_network()
-    assert set(MOTORS) | {TURN_PREFIX + TURN_MOTOR, LOAD_NETWORK} <= set(net.names)
-    assert net.metrics["teacher_speed_mps"] > 0.15
-    assert 0.5 < 1.0 / net.metrics["taught_curvature"] < 2.0
+def test_packaged_networks_are_complete_and_ordered_by_speed():
+    speeds = []
+    for name in packaged_networks():
+        net = load_network(name)
+        assert set(MOTORS) | {TURN_PREFIX + TURN_MOTOR, LOAD_NETWORK} <= set(net.names)
+        assert 0.5 < 1.0 / net.metrics["taught_curvature"] < 2.0
+        speeds.append((net.metrics["cpg_speed_mps"], name))
+    assert {"slow", "default"} <= {n for _, n in speeds}
+    # A gait packaged under the wrong name, or taught from the wrong teacher, breaks the order.
+    order = [n for _, n in sorted(speeds)]
+    assert order == [n for n in ("slow", "default", "fast") if n in order]
 
 
 def test_short_walk_goes_forward():
@@ -239,13 +245,160 @@ def test_the_hldu_steers_along_curved_paths(tmp_path, capsys, args):
 
 
 def test_the_hldu_closes_the_lateral_loop():
-    # With its steering the straight walk stays on the line; without (gains 0: the path's own
-    # curvature, as training runs) it drifts further.
-    steered = WalkScenario(simulation_duration=8.0)
-    free = WalkScenario(simulation_duration=8.0)
-    free.hldu.lateral_gain = free.hldu.heading_gain = 0.0
-    a, b = run_walk(steered).summary, run_walk(free).summary
-    assert a["lateral_rmse_m"] < 0.5 * b["lateral_rmse_m"]
+    # Shorter steps (step_amplitude 0.8) walk a 1 m arc on a turn the feed-forward (the taught
+    # curvature) gets wrong; the HLDU's steering holds the arc, and without it (gains 0: the
+    # path's own curvature, as training runs) the walk drifts off: measured 2.9 against
+    # 6.1 cm RMS, drift 0.9 against 8.7 cm.
+    runs = []
+    for gain in (None, 0.0):
+        s = WalkScenario(simulation_duration=10.0, path=PathSpec(kind="arc", radius=1.0))
+        s.policy.step_amplitude = 0.8
+        if gain is not None:
+            s.hldu.lateral_gain = s.hldu.heading_gain = gain
+        runs.append(run_walk(s).summary)
+    steered, free = runs
+    assert not steered["fell"] and not free["fell"]
+    assert steered["lateral_rmse_m"] < 0.6 * free["lateral_rmse_m"]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--path", "arc", "--radius", "0"], "radius must be > 0"),
+    (["--path", "arc", "--radius", "-1"], "radius must be > 0"),
+    (["--set", "wiggle=1"], "unknown policy parameter 'wiggle'"),
+    (["--set", "turn"], "NAME=VALUE"),
+    (["--set", "turn=abc"], "not a number"),
+    (["--set", "frequency_scale=9"], "frequency_scale must be <= 1.5"),
+    (["--set", "step_amplitude=nan"], "step_amplitude must be finite"),
+    (["--duration", "0"], "duration must be > 0"),
+    (["--time-step", "0"], "time step must be > 0"),
+    (["--slope-deg", "50"], "slope_deg must be <= 45"),
+    (["--friction", "-1"], "friction must be > 0"),
+    (["--cpg", "/no/such.yaml"], "network file not found"),
+    (["--policy", "/no/such.yaml"], "config file not found"),
+    (["--push-dir", "sideways"], "push direction is one of forward, left"),
+    (["--push-dir", "400"], "push direction must be <= 360"),
+    (["--terrain", "bumpy"], "terrain must be one of flat, rough"),
+    (["--terrain", "rough", "--roughness", "-0.01"], "roughness must be >= 0"),
+    (["--seed", "-2"], "seed must be an integer >= 0"),
+    (["--imu-noise", "nan"], "gyro noise must be finite"),
+    (["--fsr-noise", "-1"], "FSR noise must be >= 0"),
+    (["--sensor-delay-ms", "2.5"], "whole number of plant steps"),
+])
+def test_bad_input_is_one_line_exit_2_and_no_output(tmp_path, capsys, args, message):
+    png = tmp_path / "w.png"
+    assert main(["walk", *args, "--plot", str(png)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err, err
+    assert not png.exists()
+
+
+@pytest.mark.parametrize("text, message", [
+    ("turn: 0.1\nflap: 2\n", "flap"),
+    ("turn: [1, 2]\n", "p.yaml"),
+    ("step_amplitude: 5.0\n", "step_amplitude must be <= 2"),
+])
+def test_malformed_policy_files(tmp_path, capsys, text, message):
+    f = tmp_path / "p.yaml"
+    f.write_text(text)
+    assert main(["walk", "--policy", str(f)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err, err
+
+
+def test_malformed_network_file(tmp_path, capsys):
+    f = tmp_path / "net.yaml"
+    f.write_text("schema_version: 1\nfrequency: -3\n")
+    assert main(["walk", "--cpg", str(f)]) == 2
+    assert "frequency" in capsys.readouterr().err
+
+
+def test_policy_vector_round_trip_and_bounds():
+    p = Policy(turn=0.3, knee_bend=0.05)
+    assert Policy.from_vector(p.vector()) == p
+    assert len(NAMES) == p.vector().size == 11
+    with pytest.raises(InputError, match="11 entries"):
+        Policy.from_vector([1.0, 2.0])
+
+
+def test_example_walk_runs(tmp_path):
+    sys.path.insert(0, str(ROOT / "examples"))
+    try:
+        import walk as example
+    finally:
+        sys.path.pop(0)
+    summary = example.run(radius=1.0, duration=1.0, plot=str(tmp_path / "a.png"))
+    assert not summary["fell"] and (tmp_path / "a.png").exists()
+
+
+# --- the done-when figures (slow) ---------------------------------------------------
+
+@pytest.mark.slow
+def test_twenty_seconds_straight():
+    s = run_walk(WalkScenario(simulation_duration=20.0)).summary
+    assert not s["fell"]
+    assert s["forward_speed_mps"] >= 0.15
+    assert abs(s["lateral_drift_m"]) < 0.1 * s["distance_m"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("radius", [0.5, 1.0, 2.0])
+def test_arcs_with_the_default_mapping(radius):
+    scenario = WalkScenario(path=PathSpec(kind="arc", radius=radius), simulation_duration=20.0)
+    s = run_walk(scenario).summary
+    assert not s["fell"]
+    assert s["fitted_radius_m"] == pytest.approx(radius, rel=0.25)
+
+
+@pytest.mark.slow
+def test_cpg_walk_against_its_teacher():
+    from drake_cpg.bench.walk import teacher_section
+
+    f = teacher_section(12.0).figures
+    assert abs(f["cpg_speed_mps"] - f["teacher_speed_mps"]) <= 0.2 * f["teacher_speed_mps"]
+    assert f["cpg_joint_relative_rms_max"] < 0.03
+    # In the walk the feedback corrections and the entrained tempo move the targets off the
+    # teacher's, but the taught pattern must still dominate every joint.
+    assert f["cpg_walk_joint_relative_rms_max"] < 0.2
+
+
+@pytest.mark.slow
+def test_feedback_pathways_keep_the_walk_up():
+    # Open loop the CPG walk falls within 8 s down a 2° slope; closed loop it walks down it,
+    # and survives a forward push of 1 N·s (0.1 s at t = 3 s).
+    for feedback in (False, True):
+        downhill = WalkScenario(simulation_duration=8.0, feedback_pathways=feedback)
+        downhill.world.slope_deg = -2.0
+        assert run_walk(downhill).summary["fell"] != feedback
+    pushed = WalkScenario(simulation_duration=8.0)
+    pushed.push.impulse_Ns, pushed.push.start_s = 1.0, 3.0
+    assert not run_walk(pushed).summary["fell"]
+
+
+@pytest.mark.parametrize("args", [["--path", "s-curve"],
+                                  ["--path", "spline", "--waypoints", "{waypoints}"]])
+def test_the_hldu_steers_along_curved_paths(tmp_path, capsys, args):
+    f = tmp_path / "w.yaml"
+    f.write_text("waypoints: [[0, 0], [0.5, 0.05], [1.0, 0.2]]\n")
+    args = [a.format(waypoints=f) for a in args]
+    assert main(["walk", *args, "--duration", "3.0", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert not out["fell"] and out["fitted_radius_m"] is None
+    assert out["final_pose"][1] > 0.0 and out["lateral_rmse_m"] < 0.05  # curving left, on it
+
+
+def test_the_hldu_closes_the_lateral_loop():
+    # Pushed off the line, the straight walk steers back onto it; without its steering (gains
+    # 0: the path's own curvature, as training runs) it walks on where the push left it.
+    runs = []
+    for gain in (None, 0.0):
+        s = WalkScenario(simulation_duration=8.0)
+        s.push.impulse_Ns, s.push.start_s, s.push.direction_deg = 1.0, 2.0, 90.0
+        if gain is not None:
+            s.hldu.lateral_gain = s.hldu.heading_gain = gain
+        runs.append(run_walk(s).summary)
+    steered, free = runs
+    assert not steered["fell"] and not free["fell"]
+    assert abs(steered["lateral_drift_m"]) < 0.5 * abs(free["lateral_drift_m"])
 
 
 @pytest.mark.parametrize("args, message", [

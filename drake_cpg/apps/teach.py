@@ -18,6 +18,7 @@ policy (`cpg_speed_mps`); and the straight teacher's simulated speed (`teacher_s
 
 # No `from __future__ import annotations`: TeachConfig is loaded by yaml_load_typed.
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -36,6 +37,7 @@ from drake_cpg.gait.teacher import GaitPeriod, make_teacher_gait
 from drake_cpg.hldu.paths import PathSpec
 from drake_cpg.io import require_finite
 from drake_cpg.nao.joints import MOTORS, mirror
+from drake_cpg.sim.metrics import torso_pose
 from drake_cpg.sim.runtime import progress_bar
 
 TEACHING_REPEATS = 3  # periods in the teaching recording
@@ -67,7 +69,9 @@ class TeachConfig:
         self.gait.validate()
         require_finite("turn_radius", self.turn_radius, lo=0.2, hi=20.0)
         require_finite("max_periods", self.max_periods, lo=2.0, hi=10000.0)
-        require_finite("calibration_walk_s", self.calibration_walk_s, lo=2.0, hi=600.0)
+        # The onset (1 s) and two gait periods at least: the taught arc's radius compares
+        # the torso's pose a period after the onset with its pose in the last period.
+        require_finite("calibration_walk_s", self.calibration_walk_s, lo=3.0, hi=600.0)
 
 
 @dataclass
@@ -189,6 +193,22 @@ def _learn_load_balance(net: network.LcpgnnSet, config: TeachConfig, neurons: in
     return error
 
 
+def _turn_radius(logs, period: float, onset_s: float = 1.0) -> float:
+    """Radius (m) of the arc the torso walked after the gait's onset: its chord over twice the
+    sine of half its heading change, the torso's pose averaged over a gait period at each end
+    (which removes the sway; a circle fitted to a few seconds of swaying path does not)."""
+    pose, t = torso_pose(logs["plant_state"]), logs.t
+
+    def mean_pose(t0):
+        return pose[(t >= t0) & (t < t0 + period)].mean(axis=0)
+
+    (x0, y0, yaw0), (x1, y1, yaw1) = mean_pose(onset_s), mean_pose(t[-1] - period)
+    turn = abs(yaw1 - yaw0)
+    if turn < 1e-6:
+        raise InputError("the learned CPG does not turn on its taught arc; not saving it")
+    return float(math.hypot(x1 - x0, y1 - y0) / (2 * math.sin(turn / 2)))
+
+
 def _calibrate(net: network.LcpgnnSet, config: TeachConfig, progress) -> float:
     """Walks the learned set and records in its metrics what the MLR's mapping needs: the
     curvature it walks at turn 1 with the heading pathway open (`taught_curvature`, from the
@@ -201,7 +221,7 @@ def _calibrate(net: network.LcpgnnSet, config: TeachConfig, progress) -> float:
         simulation_duration=config.calibration_walk_s), net=net, progress=progress)
     if arc.summary["fell"]:
         raise InputError("the learned CPG falls walking its taught arc; not saving it")
-    radius = float(arc.summary["fitted_radius_m"])
+    radius = _turn_radius(arc.logs, 2 * math.pi / net.frequency)
     net.metrics["taught_curvature"] = 1.0 / radius
     walk = run_walk(WalkScenario(simulation_duration=config.calibration_walk_s), net=net,
                     progress=progress)

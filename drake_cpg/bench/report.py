@@ -90,7 +90,7 @@ def frequency_learning(out: Path, quick: bool) -> str:
 
 
 # The quick report's teaching: a short teacher walk, few neurons (the CLI's test settings).
-QUICK_TEACH = TeachConfig(gait=GaitParams(num_steps=14), calibration_walk_s=2.0, max_periods=20,
+QUICK_TEACH = TeachConfig(gait=GaitParams(num_steps=14), calibration_walk_s=3.0, max_periods=20,
                           learning=TwoStageConfig(error_target=0.03, max_neurons=4))
 
 

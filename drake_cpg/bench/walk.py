@@ -221,7 +221,8 @@ def teacher_section(duration: float) -> Section:
                         for j in range(len(MOTORS))]).T
     walk_err, _ = _against_teacher(grid, in_walk, teacher, period_s)
     tempo = (rhythm[-1] - rhythm[0]) / (logs.t[last][-1] - logs.t[last][0]) / net.frequency
-    speed, teacher_speed = walk.summary["forward_speed_mps"], net.metrics["teacher_speed_mps"]
+    # The teacher is not simulated any more (apps.teach): its speed is its plan's.
+    speed, teacher_speed = walk.summary["forward_speed_mps"], net.metrics["planned_speed_mps"]
 
     def worst(err):
         k = int(np.argmax(err))
@@ -230,7 +231,8 @@ def teacher_section(duration: float) -> Section:
     return Section(
         title="The CPG walk against its teacher",
         columns=["figure", "teacher", "CPG", "difference"],
-        rows=[["forward speed (m/s)", f"{teacher_speed:.3f}", f"{speed:.3f}",
+        rows=[["forward speed (m/s; the teacher's planned)", f"{teacher_speed:.3f}",
+               f"{speed:.3f}",
                f"{(speed - teacher_speed) / teacher_speed:+.1%}"],
               ["rhythm frequency in the walk (Hz)", f"{net.frequency / (2 * np.pi):.4f}",
                f"{tempo * net.frequency / (2 * np.pi):.4f}", f"{tempo - 1:+.1%}"],
@@ -238,7 +240,7 @@ def teacher_section(duration: float) -> Section:
                worst(free_err), "—"],
               ["joint targets in the walk (feedback on): relative RMS, worst joint", "—",
                worst(walk_err), "—"]],
-        figures={"cpg_speed_mps": speed, "teacher_speed_mps": teacher_speed,
+        figures={"cpg_speed_mps": speed, "planned_speed_mps": teacher_speed,
                  "cpg_tempo_ratio": float(tempo),
                  "cpg_joint_relative_rms_max": float(free_err.max()),
                  "cpg_walk_joint_relative_rms_max": float(walk_err.max())},

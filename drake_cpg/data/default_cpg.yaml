@@ -1019,13 +1019,13 @@ couplings:
   phase_offset: 1.642067361982782
   weight: 1.0
 metrics:
-  cpg_speed_mps: 0.16049281681919425
+  cpg_speed_mps: 0.1601611328161572
   flow_batch_max_diff: 2.6283019869749935e-07
   gait_period_s: 0.84
   planned_speed_mps: 0.16666666666666669
   relative_rms_error: 0.009945908937273358
   replaced_fraction: 0.0
   requested_turn_radius_m: 1.0
-  taught_curvature: 1.0422058357756858
+  taught_curvature: 0.9821190996946924
   teaching_periods: 6.999968389516635
   trend_ratio: 0.0002394209388225287

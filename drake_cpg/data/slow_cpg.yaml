@@ -1097,13 +1097,13 @@ couplings:
   phase_offset: 1.5447194276029848
   weight: 1.0
 metrics:
-  cpg_speed_mps: 0.09986601366473713
+  cpg_speed_mps: 0.09805687225785023
   flow_batch_max_diff: 1.8651674191241742e-07
   gait_period_s: 1.0
   planned_speed_mps: 0.1
   relative_rms_error: 0.009829721652842745
   replaced_fraction: 0.0
   requested_turn_radius_m: 1.0
-  taught_curvature: 1.6794986599887423
+  taught_curvature: 1.0154673906266676
   teaching_periods: 6.999972117203695
   trend_ratio: 0.0003934962271224339
