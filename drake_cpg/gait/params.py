@@ -28,7 +28,7 @@ class GaitParams:
     # Duration of one step (s): double support, then single support while one foot swings.
     step_period: float = 0.42
     # Lateral distance between the two sole centres (m).
-    step_width: float = 0.10
+    step_width: float = 0.095
     # Height of the whole-body centre of mass above the ground (m), the LIPM height.
     com_height: float = 0.267
     # Curvature of the walking line (1/m, + = turning left); radius = 1/curvature.
