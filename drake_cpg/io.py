@@ -330,9 +330,9 @@ def load_scenario(schema: type[T], filename: str | os.PathLike | None = None,
                   defaults: T | None = None) -> T:
     """A scenario loaded as Drake's examples/hardware_sim loads one: the scenario named
     `scenario_name` in the YAML file `filename` (without a name, the whole file is one
-    scenario; without a file, `defaults` or the schema's own), then `scenario_text`, a YAML text over
-    it (`{simulation_duration: 3}`), then `overrides`, one more such text (the CLI's short
-    flags). Every step goes through yaml_load_typed: an unknown key or a wrong type is one
+    scenario; without a file, `defaults` or the schema's own), then `scenario_text`, a YAML
+    text over it (`{simulation_duration: 3}`), then `overrides`, one more such text (the CLI's
+    short flags). Every step goes through yaml_load_typed: an unknown key or a wrong type is one
     InputError naming where it came from."""
     if scenario_name is not None and filename is None:
         raise InputError("a scenario name needs a scenario file")

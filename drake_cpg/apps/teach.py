@@ -11,9 +11,10 @@ Motors that do not move get a network of zero amplitude holding their angle. Not
 teacher is simulated: its plan is what is taught.
 
 The set's metrics record what the default policy mapping needs, measured on the learned CPG
-itself: the curvature it walks at turn 1 (`taught_curvature`, 1/m, from a circle fitted to a
-calibration arc walked with the heading pathway open) and its straight speed with the default
-policy (`cpg_speed_mps`); and the straight teacher's simulated speed (`teacher_speed_mps`).
+itself: the curvature it walks at turn 1 (`taught_curvature`, 1/m, from the chord and
+heading change of a calibration arc walked with the heading pathway open) and its straight
+speed with the default policy (`cpg_speed_mps`); and the speed its plan asks, step length
+over period (`planned_speed_mps`).
 """
 
 # No `from __future__ import annotations`: TeachConfig is loaded by yaml_load_typed.
