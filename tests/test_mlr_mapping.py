@@ -42,7 +42,8 @@ def test_the_walk_refuses_such_a_network_in_one_line(tmp_path, capsys):
     from drake_cpg.cpg.persistence import save
 
     net = load_network()
-    del net.metrics["cpg_speed_mps"], net.metrics["teacher_speed_mps"]
+    del net.metrics["cpg_speed_mps"]
+    net.metrics.pop("teacher_speed_mps", None)
     save(net, tmp_path / "net.yaml")
     assert main(["walk", "--cpg", str(tmp_path / "net.yaml"), "--duration", "0.1"]) == 2
     err = capsys.readouterr().err.strip()

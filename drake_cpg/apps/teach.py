@@ -143,9 +143,11 @@ def _teach(config: TeachConfig, say, progress: bool | None) -> TeachResult:
             net.couplings.append(network.Coupling(source=0, target=len(net.networks) - 1))
     net.networks.append(network.OutputNetwork(name=LOAD_NETWORK, neurons=[network.Neuron()]))
     net.couplings.append(network.Coupling(source=0, target=len(net.networks) - 1))
-    net.metrics.update({
-        "planned_speed_mps": config.gait.step_length / config.gait.step_period,
-        "taught_curvature": 1.0 / config.turn_radius,  # the plan's, until measured below
+    planned = config.gait.step_length / config.gait.step_period
+    net.metrics.update({  # the plan's speed and curvature, until measured below
+        "planned_speed_mps": planned,
+        "cpg_speed_mps": planned,
+        "taught_curvature": 1.0 / config.turn_radius,
         "requested_turn_radius_m": float(config.turn_radius),
         "gait_period_s": float(period.duration),
     })
