@@ -88,17 +88,17 @@ def ray():
     ended with every process of it."""
     if importlib.util.find_spec("ray") is None:
         pytest.skip("needs the cluster extra")
-    from drake_cpg.apps.cluster import _alive, _descendants, _end, _import_ray
+    from drake_cpg.apps.cluster import _end, _import_ray, alive, descendants
 
     ray = _import_ray(local_only=True)
-    before = _descendants(os.getpid())
+    before = descendants(os.getpid())
     path = os.pathsep.join([str(Path(__file__).parent), os.environ.get("PYTHONPATH", "")])
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False,
              runtime_env={"env_vars": {"PYTHONPATH": path}})
     yield ray
-    ours = _descendants(os.getpid()) - before
+    ours = descendants(os.getpid()) - before
     ray.shutdown()
-    _end({p for p in ours if _alive(p)})
+    _end({p for p in ours if alive(p)})
 
 
 def _scripted(actor=_Scripted):

@@ -193,7 +193,7 @@ def test_bad_init_files_are_refused(tmp_path, capsys, text, message):
 def test_ray_runs_the_rollouts_the_local_pool_runs():
     # Not imported here: the executor imports Ray itself, so that its instance listens on
     # 127.0.0.1 alone (drake_cpg.apps.cluster).
-    from drake_cpg.apps.cluster import RayExecutor, _descendants
+    from drake_cpg.apps.cluster import RayExecutor, descendants
 
     config = TrainConfig(episode=TrainConfig().episode).validate()
     config.episode.simulation_duration = 1.0
@@ -207,7 +207,7 @@ def test_ray_runs_the_rollouts_the_local_pool_runs():
         expected = local.run(episodes)
     with RayExecutor(config.episode, 2, DEFAULT_TIMEOUT_S) as ray_executor:
         got = ray_executor.run(episodes)
-        listening = _listening(_descendants(os.getpid()) | {os.getpid()})
+        listening = _listening(descendants(os.getpid()) | {os.getpid()})
     for a, b in zip(expected, got, strict=True):
         assert not a.get(FAILED) and not b.get(FAILED)
         assert a["final_pose"] == b["final_pose"] and a["payoff"] == b["payoff"]

@@ -92,7 +92,7 @@ def _import_ray(local_only: bool):
     return ray
 
 
-def _descendants(pid: int) -> set[int]:
+def descendants(pid: int) -> set[int]:
     """The processes below `pid` (Linux's /proc; none elsewhere)."""
     children: dict[int, list[int]] = {}
     for entry in os.listdir("/proc") if os.path.isdir("/proc") else ():
@@ -122,10 +122,10 @@ def _end(pids: set[int], grace_s: float = 2.0) -> None:
                 pids.discard(pid)
         while pids and sig == signal.SIGTERM and time.monotonic() < deadline:
             time.sleep(0.05)
-            pids = {p for p in pids if _alive(p)}
+            pids = {p for p in pids if alive(p)}
 
 
-def _alive(pid: int) -> bool:
+def alive(pid: int) -> bool:
     try:
         with open(f"/proc/{pid}/stat") as f:
             return f.read().rsplit(")", 1)[1].split()[0] != "Z"
@@ -156,7 +156,7 @@ class RayExecutor(Executor):
                 raise InputError("Ray was imported before the ray executor could make its "
                                  "local instance listen on 127.0.0.1 alone: set "
                                  "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0 before importing ray")
-            self._before = _descendants(os.getpid())
+            self._before = descendants(os.getpid())
             self._started = True
             ray.init(address=self._address, num_cpus=None if self._address else self.workers,
                      include_dashboard=False, log_to_driver=False,
@@ -216,6 +216,6 @@ class RayExecutor(Executor):
     def _close(self):
         if self._started:
             self._started = False
-            ours = _descendants(os.getpid()) - self._before
+            ours = descendants(os.getpid()) - self._before
             self._ray.shutdown()
-            _end({p for p in ours if _alive(p)})
+            _end({p for p in ours if alive(p)})
