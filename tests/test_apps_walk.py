@@ -13,6 +13,7 @@ from drake_cpg.cpg.layer_readout import LOAD_NETWORK, TURN_MOTOR, TURN_PREFIX
 from drake_cpg.cpg.persistence import load_network, packaged_networks
 from drake_cpg.cpg.policy import NAMES, Policy
 from drake_cpg.errors import InputError
+from drake_cpg.gait.params import BASIC_GAITS
 from drake_cpg.hldu.paths import PathSpec
 from drake_cpg.mlr.mapping import GaitFigures, default_turn
 from drake_cpg.nao.joints import MOTORS
@@ -30,7 +31,7 @@ def test_packaged_networks_are_complete_and_ordered_by_speed():
     assert {"slow", "default"} <= {n for _, n in speeds}
     # A gait packaged under the wrong name, or taught from the wrong teacher, breaks the order.
     order = [n for _, n in sorted(speeds)]
-    assert order == [n for n in ("slow", "default", "fast") if n in order]
+    assert order == [n for n in BASIC_GAITS if n in order]
 
 
 def test_short_walk_goes_forward():

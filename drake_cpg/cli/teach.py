@@ -7,12 +7,14 @@ from drake_cpg.cli import scenario
 
 def add_parser(sub) -> None:
     p = sub.add_parser("teach", help="learn the walking CPG networks from the teacher gait",
-                       description="Plan the teacher gaits (straight and a left arc), replay "
-                       "them, and learn one gait period of their joint trajectories with the "
-                       "two-stage algorithm. Without --out, rewrites the packaged default.")
+                       description="Plan a basic gait's teacher (straight and a left arc), "
+                       "learn one gait period of its joint trajectories with the two-stage "
+                       "algorithm, and measure the learned CPG's own walk (its foot loading, "
+                       "the arc it turns, its speed). Without --out, rewrites the gait's "
+                       "packaged network.")
     p.add_argument("--gait", metavar="NAME", default="default",
-                   help="the teacher's basic gait to teach: slow, default or fast "
-                        "(docs/gait.md; default: default)")
+                   help="the basic gait to teach: slow or default (docs/gait.md; default: "
+                        "default)")
     scenario.add_scenario_args(p, "TeachConfig (gait, turn radius, learning), over the basic "
                                "gait's")
     p.add_argument("--out", metavar="NET.yaml", help="network file to write "

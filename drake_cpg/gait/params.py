@@ -109,11 +109,11 @@ def arc_params(radius: float, base: GaitParams | None = None) -> GaitParams:
 
 # The teacher's basic gaits, slow to fast (docs/gait.md, "Basic gaits"): the fields each sets
 # over GaitParams' defaults (the default gait). Each walks within the motors' speed and is
-# taught to a packaged CPG (`drake-cpg teach --gait NAME`, `drake-cpg walk --cpg NAME`).
+# taught to a packaged CPG (`drake-cpg teach --gait NAME`, `drake-cpg walk --cpg NAME`). No
+# fast gait walks under the DC motors yet: gait.md says what was tried.
 BASIC_GAITS: dict[str, dict[str, float]] = {
     "slow": {"step_period": 0.5, "step_length": 0.05, "double_support_ratio": 0.15},
     "default": {},
-    "fast": {},
 }
 
 
