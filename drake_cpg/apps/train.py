@@ -19,7 +19,8 @@ DIR is a folder `train` made (drake_cpg.io.OutputFolder: an empty or new one, lo
 run lasts). It holds, written atomically after every iteration:
 - checkpoint.yaml: the configuration and its hash, every learner's state as data (its seed and
   every told batch, replayed exactly on resume), the rollouts' records, wall time, and a last
-  line with the SHA-256 of the rest; it is checked whole (`load_training`) before a resume;
+  line with the SHA-256 of the rest; it is checked whole (`load_training`, through
+  drake_cpg.apps.checkpoint) before a resume;
 - policy.yaml: the best MLR so far (per knot the best candidate seen), an MlrParams file;
 - learning_curve.png: per iteration, the mean objective and each payoff term vs rollouts.
 """
@@ -35,6 +36,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from drake_cpg.apps import checkpoint
 from drake_cpg.apps.rollouts import DEFAULT_TIMEOUT_S, FAILED, Episode, Executor, LocalExecutor
 from drake_cpg.apps.walk import WalkScenario
 from drake_cpg.cpg.persistence import load_network
@@ -45,7 +47,6 @@ from drake_cpg.io import (
     OutputFolder,
     atomic_write,
     load_yaml_typed,
-    read_checked,
     require_finite,
     require_int,
     with_checksum,
@@ -341,105 +342,6 @@ def mean_total(evaluation: dict) -> float:
     return float(np.mean([t["total"] for t in evaluation.values()]))
 
 
-STATE_KEYS = ("config_digest", "config", "iteration", "learners", "records", "evaluations",
-              "wall_s")
-TERM_KEYS = ("objective", "total", "smoothness", "precision", "speed", "velocity_penalty",
-             "max_velocity_ratio")
-RECORD_KEYS = ("iteration", "knot", "candidate", "curvature", "entries", *TERM_KEYS, "fell",
-               "error")
-# A checkpoint's size cap: its configuration and evaluations, and per rollout a record and a
-# learner's candidate (under 1 kB each in practice).
-CHECKPOINT_BYTES, ROLLOUT_BYTES = 1 << 16, 1 << 11
-
-
-def _number(value) -> bool:
-    return isinstance(value, int | float) and not isinstance(value, bool)
-
-
-def _check_terms(where: str, row: dict, failed: bool) -> None:
-    """A rollout's terms: all finite (fell a bool, no error), or, failed, all NaN (fell None,
-    the error a string)."""
-    for key in TERM_KEYS:
-        value = row[key]
-        if not _number(value) or math.isnan(value) != failed or math.isinf(value):
-            raise InputError(f"{where}: {key} is {value!r}")
-    if (row["fell"] is None and isinstance(row["error"], str)) if failed else (
-            isinstance(row["fell"], bool) and row["error"] is None):
-        return
-    raise InputError(f"{where}: fell {row['fell']!r} and error {row['error']!r} disagree")
-
-
-def _check_state_types(state, training_knots: list[str]) -> None:
-    """What Training needs to be built from `state`: its keys and their kinds."""
-    if not isinstance(state, dict) or set(state) != set(STATE_KEYS):
-        found = sorted(state) if isinstance(state, dict) else type(state).__name__
-        raise InputError(f"a checkpoint has the keys {', '.join(STATE_KEYS)}; this one has "
-                         f"{found}")
-    learners = state["learners"]
-    if not isinstance(learners, dict) or sorted(learners) != sorted(training_knots):
-        raise InputError(f"it has learners for the knots "
-                         f"{sorted(learners) if isinstance(learners, dict) else learners!r}; "
-                         f"this training has {sorted(training_knots)}")
-    if not isinstance(state["records"], list) or not all(isinstance(r, dict) and
-                                                         set(r) == set(RECORD_KEYS)
-                                                         for r in state["records"]):
-        raise InputError(f"its records must be a list of mappings with the keys "
-                         f"{', '.join(RECORD_KEYS)}")
-    if not isinstance(state["evaluations"], dict):
-        raise InputError("its evaluations must be a mapping")
-    if not _number(state["wall_s"]) or not 0 <= state["wall_s"] < math.inf:
-        raise InputError(f"its wall time is {state['wall_s']!r}")
-
-
-def _check_state(state: dict, training: Training) -> None:
-    """The rest of a checkpoint against the Training its learners replayed: the iteration,
-    every record (count, order, terms) and what the learners were told of them, the
-    evaluations."""
-    config, n = training.config, training.iteration
-    if state["iteration"] != n or any(lr.iteration != n for lr in training.learners.values()):
-        raise InputError(f"its iteration {state['iteration']!r} and its learners' "
-                         f"{sorted({lr.iteration for lr in training.learners.values()})} differ")
-    layout = [(it, training.knots[i], c, kappa) for it in range(n) for i in training.trained
-              for c in range(config.rollouts_per_iteration) for kappa in training.curvatures[i]]
-    records = state["records"]
-    if len(records) != len(layout):
-        raise InputError(f"{n} iterations done, of {len(layout) // max(n, 1)} rollouts "
-                         f"each, make {len(layout)} records; it has {len(records)}")
-    told = {i: learner.to_state()["history"] for i, learner in training.learners.items()}
-    objectives = {}
-    for index, (r, (it, knot, c, kappa)) in enumerate(zip(records, layout, strict=True)):
-        where = f"record {index}"
-        if (r["iteration"], r["knot"], r["candidate"], r["curvature"]) != (it, knot, c, kappa):
-            raise InputError(f"a record of iteration {r['iteration']!r}, knot {r['knot']!r}, "
-                             f"candidate {r['candidate']!r}, curvature {r['curvature']!r} is "
-                             f"where iteration {it}, knot {knot}, candidate {c}, curvature "
-                             f"{kappa} belongs")
-        i = training.knots.index(knot)
-        if r["entries"] != told[i][it]["candidates"][c]:
-            raise InputError(f"{where}: its entries are not the candidate its learner asked")
-        _check_terms(where, r, failed=isinstance(r["error"], str))
-        objectives.setdefault((i, it, c), []).append(r["objective"])
-    for (i, it, c), values in objectives.items():
-        payoff, recorded = float(np.mean(values)), told[i][it]["payoffs"][c]
-        if not (payoff == recorded or math.isnan(payoff) and math.isnan(recorded)):
-            raise InputError(f"knot {training.knots[i]}'s learner was told {recorded!r} for "
-                             f"candidate {c} of iteration {it}; its records give {payoff!r}")
-    evaluations = state["evaluations"]
-    expected = {"initial"} | ({"final"} if "final" in evaluations and
-                              n == config.iterations else set())
-    if set(evaluations) != expected:
-        raise InputError(f"its evaluations are {sorted(evaluations)}, not {sorted(expected)}")
-    walked = {str(k) for k in config.curvatures}
-    for which, evaluation in evaluations.items():
-        if not isinstance(evaluation, dict) or set(evaluation) != walked or not all(
-                isinstance(t, dict) and set(t) == set(TERM_KEYS) | {"fell", "error"}
-                for t in evaluation.values()):
-            raise InputError(f"its {which} evaluation must hold the terms of the curvatures "
-                             f"{', '.join(sorted(walked))}")
-        for k, t in evaluation.items():
-            _check_terms(f"{which} evaluation on {k}", t, failed=False)
-
-
 def load_training(out: Path, config: TrainConfig, init: MlrParams, resume: bool) -> Training:
     """A new Training, or (resume) the one out's checkpoint holds, checked whole before it is
     trusted: its size, its checksum, its keys and kinds, the configuration it belongs to, the
@@ -453,20 +355,12 @@ def load_training(out: Path, config: TrainConfig, init: MlrParams, resume: bool)
     if not resume:
         raise InputError(f"{out} already holds a training run: --resume to continue it, or "
                          "another --out")
-    cap = CHECKPOINT_BYTES + ROLLOUT_BYTES * config.rollouts()
-    text = read_checked(path, "checkpoint", cap)
-    try:
-        state = yaml.safe_load(text)  # data only: no objects are built
-    except yaml.YAMLError as e:
-        raise InputError(f"{path} is not a checkpoint: {' '.join(str(e).split())}") from None
-    if isinstance(state, dict) and state.get("config_digest") != config.digest():
-        raise InputError(f"{path} belongs to another training configuration; nothing was "
-                         "changed (same flags as the run it came from, or another --out)")
+    state = checkpoint.read_state(path, config.digest(), config.rollouts())
     knots = [str(config.knots()[i]) for i in Training.trained_knots(config)]
     try:
-        _check_state_types(state, knots)
+        checkpoint.check_state_types(state, knots)
         training = Training(config, init, state)
-        _check_state(state, training)
+        checkpoint.check_state(state, training)
     except InputError as e:
         raise InputError(f"{path} is damaged, nothing was changed: {e}") from None
     return training
