@@ -35,6 +35,13 @@ def test_each_term_moves_on_its_own_and_stays_in_bounds():
         assert all(0.0 <= p[k] <= 1.0 for k in ("smoothness", "precision", "speed"))
 
 
+@pytest.mark.parametrize("v, expected", [(0.2, 1.0), (0.1, 0.5), (0.3, 0.5), (0.25, 0.75),
+                                         (0.4, 0.0), (0.5, 0.0), (-0.1, 0.0)])
+def test_the_speed_term_rewards_the_commanded_speed_neither_slower_nor_faster(v, expected):
+    # A clip of v / v_cmd at 1 scored a walk at 0.3 or 0.5 m/s as one at the commanded 0.2.
+    assert payoff(*_trial(v=v), PathSpec(speed=0.2), W)["speed"] == pytest.approx(expected)
+
+
 def test_stumbling_costs_smoothness():
     t, xy, gyro, f = _trial()
     f = f.copy()

@@ -6,7 +6,9 @@ weighted total; a fall subtracts a penalty. Formulas (docs/walking.md, "Payoff")
         ρ:     RMS rate of change of the summed foot force, per body weight (1/s): impacts,
                stumbles and hops make it large, a rolling gait keeps it small
     precision  = exp(−e_rms / e_ref)          e_rms: RMS distance to the commanded path (m)
-    speed      = clip(v / v_cmd, 0, 1)        v: progress along the path per second (m/s)
+    speed      = max(0, 1 − |v − v_cmd| / v_cmd)
+        v: progress along the path per second (m/s), v_cmd the commanded speed: 1 at the
+           command, falling alike for walking slower and faster (0 standing or at 2·v_cmd)
     total      = w_s·smoothness + w_p·precision + w_v·speed  (weights sum to 1)  − fall_penalty
 
 All terms are computed over the samples before a fall, so a trial that falls early is not
@@ -66,7 +68,8 @@ def speed(path: PathSpec, xy, t) -> float:
     duration = float(t[-1] - t[0])
     if duration <= 0:
         return 0.0
-    return float(np.clip((s[-1] - s[0]) / duration / path.speed, 0.0, 1.0))
+    v = (s[-1] - s[0]) / duration
+    return float(max(0.0, 1.0 - abs(v - path.speed) / path.speed))
 
 
 def payoff(t, xy, gyro, foot_force_total, path: PathSpec, body_weight_N: float,
