@@ -19,7 +19,7 @@ class GaitParams:
     curvature·step_length rad; the last step closes the feet side by side.
 
     The defaults are the default basic gait (BASIC_GAITS): long, low steps whose plan asks
-    the motors for at most 0.83× their no-load speed straight and 0.94× on an arc of 0.5 m, so
+    the motors for at most 0.88× their no-load speed straight and 0.97× on an arc of 0.5 m, so
     the CPG walk keeps within the DC motors on every arc (docs/gait.md, "Basic gaits").
     """
 
@@ -36,7 +36,7 @@ class GaitParams:
     # Fraction of each step spent on both feet (dimensionless, 0–0.9).
     double_support_ratio: float = 0.10
     # Peak lift of the swing sole above the ground (m).
-    swing_height: float = 0.012
+    swing_height: float = 0.015
     # Last fraction of the single support in which the swing sole, already over its footstep,
     # only comes down (dimensionless, 0–0.5). Long steps fall without it; more than about 0.2
     # under-turns arcs (docs/gait.md); 0 lands while still moving.
@@ -112,7 +112,8 @@ def arc_params(radius: float, base: GaitParams | None = None) -> GaitParams:
 # taught to a packaged CPG (`drake-cpg teach --gait NAME`, `drake-cpg walk --cpg NAME`). No
 # fast gait walks under the DC motors yet: gait.md says what was tried.
 BASIC_GAITS: dict[str, dict[str, float]] = {
-    "slow": {"step_period": 0.5, "step_length": 0.05, "double_support_ratio": 0.15},
+    "slow": {"step_period": 0.5, "step_length": 0.05, "double_support_ratio": 0.15,
+             "swing_height": 0.012},
     "default": {},
 }
 
