@@ -24,7 +24,7 @@ from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.systems.framework import DiagramBuilder
 
-from drake_cpg.nao.joints import COUPLED_JOINT, COUPLED_TO, JOINTS, SOLES, TORSO
+from drake_cpg.nao.joints import COUPLED_JOINT, COUPLED_TO, JOINTS, MOTORS, SOLES, TORSO
 from drake_cpg.nao.world import AddNao
 
 LEG_JOINTS: tuple[str, ...] = tuple(
@@ -53,18 +53,20 @@ class NaoIk:
         p = self.plant
         self._world = p.world_frame()
         self._soles = [p.GetFrameByName(s, self.model) for s in SOLES]
-        self._torso = p.GetBodyByName(TORSO, self.model)
+        self.torso = p.GetBodyByName(TORSO, self.model)
         joint = {n: p.GetJointByName(n, self.model) for n in JOINTS}
         self.q_index = np.array([joint[n].position_start() for n in JOINTS])  # JOINTS → q
         v_leg = [joint[n].velocity_start() for n in LEG_JOINTS]
         self._q_leg = np.array([joint[n].position_start() for n in LEG_JOINTS])
         self._q_coupled = joint[COUPLED_JOINT].position_start()
         self._leader = LEG_JOINTS.index(COUPLED_TO)
-        # Floating base: q = [quaternion wxyz, position], v = [ω_W, v_W].
-        self._q_base = self._torso.floating_positions_start()
-        self._v_base = self._torso.floating_velocities_start_in_v() + np.arange(6)
+        # Floating base: q = [quaternion wxyz, position], v = [ω_W, v_W] (their indices).
+        self._q_base = self.torso.floating_positions_start()
+        self.base_velocities = self.torso.floating_velocities_start_in_v() + np.arange(6)
         self._v_leg = np.array(v_leg)
         self._v_coupled = joint[COUPLED_JOINT].velocity_start()
+        self.motor_velocities = np.array(  # MOTORS → v
+            [joint[n].velocity_start() for n in MOTORS])
 
     def default_positions(self) -> np.ndarray:
         return self.plant.GetDefaultPositions()
@@ -87,11 +89,11 @@ class NaoIk:
                                       X.translation() - target.translation()])
             J[rows] = p.CalcJacobianSpatialVelocity(ctx, wv, sole, np.zeros(3), self._world,
                                                     self._world)
-        z = p.EvalBodyPoseInWorld(ctx, self._torso).rotation().col(2)
+        z = p.EvalBodyPoseInWorld(ctx, self.torso).rotation().col(2)
         r[15:] = z[:2]
         # ż = ω × z; the torso's ω is the floating base's first three velocities.
-        J[15:, self._v_base[:3]] = -_skew(z)[:2]
-        cols = np.concatenate([self._v_base, self._v_leg])
+        J[15:, self.base_velocities[:3]] = -_skew(z)[:2]
+        cols = np.concatenate([self.base_velocities, self._v_leg])
         Jr = J[:, cols]
         Jr[:, 6 + self._leader] += J[:, self._v_coupled]  # one HipYawPitch variable
         return r, Jr

@@ -8,7 +8,7 @@ import dataclasses
 from dataclasses import dataclass
 
 from drake_cpg.errors import InputError
-from drake_cpg.io import require_finite
+from drake_cpg.io import require_finite, require_int
 
 
 @dataclass
@@ -49,6 +49,14 @@ class GaitParams:
     zmp_offset_x: float = 0.015
     # ZMP reference inward of the stance sole origin (towards the other foot) (m).
     zmp_offset_y: float = 0.015
+    # Passes of the multibody ZMP correction (dimensionless, 0–5): each plans the CoM again
+    # on the reference minus the error of the whole-body motion's ZMP (the swing leg's and
+    # arms' momentum), Kajita et al. 2003's second preview stage (drake_cpg.gait.dynamics);
+    # 0 plans on the cart-table model alone.
+    zmp_passes: int = 0
+    # Lead the motor angles by what the joint servos (the LLJ's PID) need to give the plan's
+    # torques on it (drake_cpg.gait.dynamics.servo_offsets); false: the planned angles.
+    servo_compensation: bool = False
     # Number of steps, the closing one included.
     num_steps: int = 80
     # Standing on both feet at the start, before the first step (s); the CoM shifts over the
@@ -79,6 +87,7 @@ class GaitParams:
         require_finite("num_steps", self.num_steps, lo=1, hi=10000)
         if self.num_steps != int(self.num_steps):
             raise InputError(f"num_steps must be an integer, got {self.num_steps!r}")
+        require_int("zmp_passes", self.zmp_passes, lo=0, hi=5)
         require_finite("settle_time", self.settle_time, nonnegative=True, hi=60.0)
         require_finite("final_time", self.final_time, nonnegative=True, hi=60.0)
         require_finite("arm_swing", self.arm_swing, nonnegative=True, hi=1.0)

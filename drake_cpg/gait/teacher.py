@@ -18,6 +18,7 @@ from pydrake.trajectories import PiecewisePolynomial
 from scipy.interpolate import CubicSpline
 
 from drake_cpg.errors import InputError
+from drake_cpg.gait.dynamics import multibody_zmp, plan_dynamics, servo_offsets
 from drake_cpg.gait.footsteps import (
     Footsteps,
     Timing,
@@ -28,6 +29,7 @@ from drake_cpg.gait.footsteps import (
 from drake_cpg.gait.ik import IkFrame, NaoIk, sole_pose, task_errors
 from drake_cpg.gait.params import GaitParams
 from drake_cpg.gait.preview import track_zmp
+from drake_cpg.llj.pid import LljConfig
 from drake_cpg.nao.joints import JOINTS, MOTORS
 from drake_cpg.nao.world import stand_positions
 
@@ -53,12 +55,12 @@ class TeacherGait:
 
     params: GaitParams
     times: np.ndarray  # (M,) s
-    motor_angles: np.ndarray  # (M, 25) rad, MOTORS order
+    motor_angles: np.ndarray  # (M, 25) rad, MOTORS order: the servos' targets
     motor_rates: np.ndarray  # (M, 25) rad/s
     positions: np.ndarray  # (M, nq) plant positions [qw qx qy qz x y z, joints in plant order]
     com: np.ndarray  # (M, 3) m, planned whole-body CoM (world)
     zmp_reference: np.ndarray  # (M, 2) m
-    zmp: np.ndarray  # (M, 2) m, ZMP of the LIPM CoM plan
+    zmp: np.ndarray  # (M, 2) m, the cart-table model's ZMP of the planned CoM
     feet: np.ndarray  # (M, 2, 3) m, left and right sole origins
     feet_yaw: np.ndarray  # (M, 2) rad
     footsteps: Footsteps
@@ -122,8 +124,11 @@ def arm_swing(feet: np.ndarray, feet_yaw: np.ndarray, step_length: float,
     return np.column_stack([-d, d])
 
 
-def make_teacher_gait(params: GaitParams | None = None) -> TeacherGait:
-    """Plans and solves the walk; raises InputError for a gait the NAO cannot follow."""
+def make_teacher_gait(params: GaitParams | None = None, llj: LljConfig | None = None
+                      ) -> TeacherGait:
+    """Plans and solves the walk; raises InputError for a gait the NAO cannot follow. With
+    params.servo_compensation the motor angles lead the planned ones by what the joint servos
+    of `llj` (default: LljConfig()) need to track them (drake_cpg.gait.dynamics)."""
     params = params or GaitParams()
     params.validate()
     start = time.perf_counter()
@@ -134,18 +139,29 @@ def make_teacher_gait(params: GaitParams | None = None) -> TeacherGait:
                            params.turn_per_step)
     t = np.arange(int(round(params.duration() / dt)) + 1) * dt
     zmp_ref = zmp_reference(steps, timing, t, params.zmp_offset_x, params.zmp_offset_y)
-    states, zmp = track_zmp(zmp_ref, dt, params.com_height, params.preview_horizon)
-    com = np.column_stack([states[:, 0], np.full(len(t), params.com_height)])
     feet, feet_yaw = foot_trajectories(steps, timing, t, params.swing_height,
                                        params.landing_ratio, params.swing_cruise)
     shoulders = arm_swing(feet, feet_yaw, params.step_length, params.arm_swing)
-
     ik = NaoIk()
     step_times = timing.step_start(steps.num_steps)
-    joints = _solve_frames(ik, t, com, feet, feet_yaw, shoulders, step_times)
-    angles = joints[:, ik.q_index][:, _MOTOR_COLUMNS]
-    rates = CubicSpline(t, angles, bc_type="clamped")(t, 1)
+
+    def plan(target):
+        states, zmp = track_zmp(target, dt, params.com_height, params.preview_horizon)
+        com = np.column_stack([states[:, 0], np.full(len(t), params.com_height)])
+        return com, zmp, _solve_frames(ik, t, com, feet, feet_yaw, shoulders, step_times)
+
+    target = zmp_ref
+    com, zmp, joints = plan(target)
+    for _ in range(params.zmp_passes):  # Kajita's second preview stage, iterated
+        target = target + zmp_ref - multibody_zmp(ik, t, joints)
+        com, zmp, joints = plan(target)
     _check_limits(ik, joints[:, ik.q_index], t, step_times)
+    angles = joints[:, ik.q_index][:, _MOTOR_COLUMNS]
+    if params.servo_compensation:
+        kp, kd, ki = (llj or LljConfig()).gains()
+        angles = angles + servo_offsets(plan_dynamics(ik, t, joints, feet).torques, dt,
+                                        kp, kd, ki)[0]
+    rates = CubicSpline(t, angles, bc_type="clamped")(t, 1)
     return TeacherGait(params=params, times=t, motor_angles=angles, motor_rates=rates,
                        positions=joints, com=com, zmp_reference=zmp_ref, zmp=zmp, feet=feet,
                        feet_yaw=feet_yaw, footsteps=steps, step_times=step_times,
