@@ -1,17 +1,16 @@
-"""The Ray executor: its local instance listens on 127.0.0.1 alone, a signal ends every process
-of it, and addresses are checked (tests/test_apps_train.py runs its rollouts against the local
-pool's); and its failure paths, with actors that follow a script (no Drake): a rollout that
-raises, an actor that dies, one that hangs, one that cannot be built, and no Ray at all."""
+"""The Ray executor: its local instance listens on 127.0.0.1 alone and addresses are checked
+(tests/test_apps_train.py runs its rollouts against the local pool's; tests/test_apps_rollouts.py
+signals a run on either executor); and its failure paths, with actors that follow a script (no
+Drake): a rollout that raises, an actor that dies, one that hangs, one that cannot be built,
+and no Ray at all."""
 
 import importlib.util
 import os
-import signal
 import sys
 import time
 from pathlib import Path
 
 import pytest
-from processes import signal_a_training
 
 from drake_cpg.apps.cluster import parse_address
 from drake_cpg.apps.rollouts import DEFAULT_TIMEOUT_S, FAILED
@@ -28,18 +27,6 @@ SCENARIO = WalkScenario(simulation_duration=0.5)
 def test_only_host_port_addresses(address):
     with pytest.raises(InputError, match="a Ray address is host:port"):
         parse_address(address)
-
-
-@needs_ray
-@pytest.mark.slow
-@pytest.mark.parametrize("signum, code, message", [
-    (signal.SIGTERM, 143, "terminated"), (signal.SIGINT, 130, "interrupted")])
-def test_a_signal_ends_the_whole_ray_run(tmp_path, signum, code, message):
-    # On main SIGTERM printed Ray's stack trace and exited 1, and Ray's DashboardAgent and
-    # RuntimeEnvAgent could outlive the run.
-    returncode, stderr, survivors = signal_a_training(tmp_path / "run", "ray", signum)
-    assert returncode == code and not survivors, survivors
-    assert stderr == f"drake-cpg train: {message}\n", stderr
 
 
 def test_without_ray_the_executor_says_how_to_get_it(monkeypatch):

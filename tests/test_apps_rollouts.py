@@ -1,5 +1,6 @@
 """Rollouts on one built diagram: a reset run is the fresh run, whatever ran before it."""
 
+import importlib.util
 import signal
 import time
 
@@ -116,11 +117,14 @@ def test_a_real_hang_is_cut_at_the_timeout():
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("executor", ["local", pytest.param("ray", marks=pytest.mark.skipif(
+    importlib.util.find_spec("ray") is None, reason="needs the cluster extra"))])
 @pytest.mark.parametrize("signum, code, message", [
     (signal.SIGTERM, 143, "terminated"), (signal.SIGINT, 130, "interrupted")])
-def test_a_signal_ends_the_whole_run(tmp_path, signum, code, message):
-    # On main SIGTERM left both workers alive, orphaned (270 MB each), and Ctrl-C had every
-    # worker print a KeyboardInterrupt traceback.
-    returncode, stderr, survivors = signal_a_training(tmp_path / "run", "local", signum)
+def test_a_signal_ends_the_whole_run(tmp_path, executor, signum, code, message):
+    # On main SIGTERM left both local workers alive, orphaned (270 MB each), and Ctrl-C had
+    # every worker print a KeyboardInterrupt traceback; under Ray SIGTERM printed Ray's stack
+    # trace and exited 1, and Ray's DashboardAgent and RuntimeEnvAgent could outlive the run.
+    returncode, stderr, survivors = signal_a_training(tmp_path / "run", executor, signum)
     assert returncode == code and not survivors, survivors
     assert stderr == f"drake-cpg train: {message}\n", stderr
