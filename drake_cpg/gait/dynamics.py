@@ -43,7 +43,7 @@ from scipy.signal import cont2discrete
 
 from drake_cpg.gait.ik import NaoIk
 from drake_cpg.nao.joints import COUPLED_JOINT, COUPLED_TO, MOTORS, SOLES
-from drake_cpg.nao.motors import back_emf_damping, no_load_speeds, stall_torques
+from drake_cpg.nao.motors import back_emf_damping, stall_torques
 
 # A sole lower than this (m) above the ground is on it.
 ON_GROUND_M = 1e-6
@@ -65,11 +65,6 @@ class PlanDynamics:
     def motor_load(self) -> np.ndarray:
         """(M, 25) |u| / τ_stall: the share of each motor's voltage the plan takes."""
         return np.abs(self.commands) / stall_torques()
-
-    @property
-    def speed_ratio(self) -> np.ndarray:
-        """(M, 25) |ω| / ω_no-load."""
-        return np.abs(self.rates) / no_load_speeds()
 
 
 def _velocities(ik: NaoIk, t: np.ndarray, positions: np.ndarray
