@@ -28,7 +28,7 @@ def test_packaged_networks_are_complete_and_ordered_by_speed():
         assert set(MOTORS) | {TURN_PREFIX + TURN_MOTOR, LOAD_NETWORK} <= set(net.names)
         assert 0.5 < 1.0 / net.metrics["taught_curvature"] < 2.0
         speeds.append((net.metrics["cpg_speed_mps"], name))
-    assert {"slow", "default"} <= {n for _, n in speeds}
+    assert {"slow", "default", "fast"} <= {n for _, n in speeds}
     # A gait packaged under the wrong name, or taught from the wrong teacher, breaks the order.
     order = [n for _, n in sorted(speeds)]
     assert order == [n for n in BASIC_GAITS if n in order]
@@ -189,6 +189,15 @@ def test_example_walk_runs(tmp_path):
     assert not summary["fell"] and (tmp_path / "a.png").exists()
 
 
+def test_the_fast_gait_walks_at_the_competition_cap_within_its_motors():
+    # B-Human's forward cap is 0.27 m/s. The fast gait reaches it only while its saturating
+    # knees and ankles track their targets: a stronger anti-windup (k_aw 20) left them 0.07 rad
+    # off and the walk at 0.265 m/s with back-driven ankles on arcs (docs/llj.md).
+    s = run_walk(WalkScenario(simulation_duration=6.0, cpg_network="fast")).summary
+    assert not s["fell"] and s["overspeed"] is None
+    assert s["forward_speed_mps"] >= 0.27
+
+
 # --- the done-when figures (slow) ---------------------------------------------------
 
 @pytest.mark.slow
@@ -206,6 +215,18 @@ def test_arcs_with_the_default_mapping(radius):
     s = run_walk(scenario).summary
     assert not s["fell"]
     assert s["fitted_radius_m"] == pytest.approx(radius, rel=0.25)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("gait, path, lo, hi", [
+    ("slow", PathSpec(), 0.08, 0.12),
+    ("fast", PathSpec(), 0.27, 0.40),
+    ("fast", PathSpec(kind="arc", radius=1.0, turn="right"), 0.22, 0.40),
+    ("fast", PathSpec(kind="arc", radius=2.0, turn="left"), 0.22, 0.40)])
+def test_basic_gaits_walk_twenty_seconds_at_their_speeds(gait, path, lo, hi):
+    s = run_walk(WalkScenario(simulation_duration=20.0, cpg_network=gait, path=path)).summary
+    assert not s["fell"] and s["overspeed"] is None
+    assert lo <= s["forward_speed_mps"] <= hi
 
 
 @pytest.mark.slow

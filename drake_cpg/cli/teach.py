@@ -13,7 +13,7 @@ def add_parser(sub) -> None:
                        "the arc it turns, its speed). Without --out, rewrites the gait's "
                        "packaged network.")
     p.add_argument("--gait", metavar="NAME", default="default",
-                   help="the basic gait to teach: slow or default (docs/gait.md; default: "
+                   help="the basic gait to teach: slow, default or fast (docs/gait.md; default: "
                         "default)")
     scenario.add_scenario_args(p, "TeachConfig (gait, turn radius, learning), over the basic "
                                "gait's")

@@ -76,7 +76,7 @@ SHORTHANDS = (
     Shorthand("--sensor-delay-ms", ("sensor_noise.delay_s",), "delay of the IMU and FSR "
               "readings, ms (whole plant steps)", {"type": float, "metavar": "D"},
               lambda ms: {"sensor_noise.delay_s": ms / 1000.0}),
-    Shorthand("--cpg", ("cpg_network",), "the packaged CPG of a basic gait (slow or default: "
+    Shorthand("--cpg", ("cpg_network",), "the packaged CPG of a basic gait (slow, default or fast: "
               "docs/gait.md), or a learned network set file", {"metavar": "NAME|NET.yaml"}),
     Shorthand("--feedback", ("hldu.mode",), "where the HLDU sees the robot relative to the "
               "path: the plant's pose (default) or NAO's own camera",

@@ -836,35 +836,35 @@ networks:
     amplitude: 0.0
     phase: 0.0
 - name: load_balance
-  offset: -0.02839796258236073
+  offset: -0.003417842160558081
   neurons:
   - ratio: 1.0
-    amplitude: 1.0393236511899786
+    amplitude: 1.0487257008244348
     phase: 0.0
   - ratio: 2.0
-    amplitude: 0.03528856609838599
-    phase: -0.36129493885352026
+    amplitude: 0.007109868939412324
+    phase: -0.6450543319334741
   - ratio: 3.0
-    amplitude: 0.21338498325662297
-    phase: -0.758642257070999
+    amplitude: 0.18353346451250296
+    phase: -0.6218740912646755
   - ratio: 4.0
-    amplitude: 0.010925547585793166
-    phase: -0.20206825033131157
+    amplitude: 0.003814417601960132
+    phase: 2.746112980773643
   - ratio: 5.0
-    amplitude: 0.5012291414950183
-    phase: 2.489325061221454
+    amplitude: 0.49110128406303866
+    phase: 2.6474935660422205
   - ratio: 6.0
-    amplitude: 0.04033786957144204
-    phase: 2.3666193952936774
+    amplitude: 0.006434876974508455
+    phase: 1.3126385303753811
   - ratio: 7.0
-    amplitude: 0.4613956947177039
-    phase: -0.8172626522291124
+    amplitude: 0.47760187052990205
+    phase: -0.6200292092747008
   - ratio: 8.0
-    amplitude: 0.03310683869514857
-    phase: -1.0981084944520059
+    amplitude: 0.010324791234996737
+    phase: -1.4284584150088757
   - ratio: 9.0
-    amplitude: 0.259968579898967
-    phase: 2.088836443737166
+    amplitude: 0.28927829969316365
+    phase: 2.340173296938482
 couplings:
 - source: 0
   target: 1
@@ -1016,16 +1016,16 @@ couplings:
   weight: 1.0
 - source: 0
   target: 38
-  phase_offset: 1.5812743652034809
+  phase_offset: 1.5420213500879056
   weight: 1.0
 metrics:
-  cpg_speed_mps: 0.15763015619643864
+  cpg_speed_mps: 0.15257277981683912
   flow_batch_max_diff: 2.9695555071786867e-07
   gait_period_s: 0.84
   planned_speed_mps: 0.16666666666666669
   relative_rms_error: 0.009749556951038822
   replaced_fraction: 0.0
   requested_turn_radius_m: 1.0
-  taught_curvature: 0.9189075248172859
+  taught_curvature: 0.9602151052746161
   teaching_periods: 6.99996506633633
   trend_ratio: 0.0002534338931896742

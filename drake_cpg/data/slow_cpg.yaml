@@ -911,38 +911,38 @@ networks:
     amplitude: 0.0
     phase: 0.0
 - name: load_balance
-  offset: -0.002916734029067505
+  offset: -0.003635963697477948
   neurons:
   - ratio: 1.0
-    amplitude: 1.0554396834522077
+    amplitude: 1.053019223444474
     phase: 0.0
   - ratio: 2.0
-    amplitude: 0.0036475376239317537
-    phase: -1.004237955717112
+    amplitude: 0.0046402405501170235
+    phase: -0.7880790258599752
   - ratio: 3.0
-    amplitude: 0.17042708566232342
-    phase: -0.8222888843432795
+    amplitude: 0.17286597907950738
+    phase: -0.7782148331572036
   - ratio: 4.0
-    amplitude: 0.005086871455626218
-    phase: 0.10471963368480999
+    amplitude: 0.00424236495699799
+    phase: 0.17262210098382294
   - ratio: 5.0
-    amplitude: 0.43816529165762247
-    phase: 2.493368715097978
+    amplitude: 0.4428631834163345
+    phase: 2.521897691702121
   - ratio: 6.0
-    amplitude: 0.008822528833320062
-    phase: 2.534390724377625
+    amplitude: 0.009107133452519034
+    phase: 2.4428318915383884
   - ratio: 7.0
-    amplitude: 0.39111519852816173
-    phase: -0.863159276072444
+    amplitude: 0.3945960905012532
+    phase: -0.8239289252977122
   - ratio: 8.0
-    amplitude: 0.006528276065752402
-    phase: -1.0559274460642931
+    amplitude: 0.009560262220759244
+    phase: -1.2472767916472587
   - ratio: 9.0
-    amplitude: 0.20059600717310888
-    phase: 1.8378763937819973
+    amplitude: 0.20163387412014908
+    phase: 1.9083874899676059
   - ratio: 10.0
-    amplitude: 0.0015624353957351543
-    phase: -1.1332852572250807
+    amplitude: 0.005276116079490174
+    phase: 1.2087071127738163
 couplings:
 - source: 0
   target: 1
@@ -1094,16 +1094,16 @@ couplings:
   weight: 1.0
 - source: 0
   target: 38
-  phase_offset: 1.522163106009334
+  phase_offset: 1.5108165033143133
   weight: 1.0
 metrics:
-  cpg_speed_mps: 0.0999110410800462
+  cpg_speed_mps: 0.09907326072281954
   flow_batch_max_diff: 1.8943792903226527e-07
   gait_period_s: 1.0
   planned_speed_mps: 0.1
   relative_rms_error: 0.009662998979806908
   replaced_fraction: 0.0
   requested_turn_radius_m: 1.0
-  taught_curvature: 1.0262642926190735
+  taught_curvature: 0.9595303085107286
   teaching_periods: 6.999971457628698
   trend_ratio: 0.00037823967205731425

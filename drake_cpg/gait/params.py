@@ -118,12 +118,17 @@ def arc_params(radius: float, base: GaitParams | None = None) -> GaitParams:
 
 # The teacher's basic gaits, slow to fast (docs/gait.md, "Basic gaits"): the fields each sets
 # over GaitParams' defaults (the default gait). Each walks within the motors' speed and is
-# taught to a packaged CPG (`drake-cpg teach --gait NAME`, `drake-cpg walk --cpg NAME`). No
-# fast gait walks under the DC motors yet: gait.md says what was tried.
+# taught to a packaged CPG (`drake-cpg teach --gait NAME`, `drake-cpg walk --cpg NAME`). The
+# fast gait's short, quick steps need the whole-body ZMP pass and the servo lead to stay on
+# flat feet (docs/gait.md, "The fast gait").
 BASIC_GAITS: dict[str, dict[str, float]] = {
     "slow": {"step_period": 0.5, "step_length": 0.05, "double_support_ratio": 0.15,
              "swing_height": 0.012},
     "default": {},
+    "fast": {"step_period": 0.21, "step_length": 0.07, "com_height": 0.255,
+             "double_support_ratio": 0.05, "swing_height": 0.010, "landing_ratio": 0.0,
+             "swing_cruise": 0.5, "arm_swing": 0.3, "zmp_passes": 1,
+             "servo_compensation": True},
 }
 
 

@@ -66,8 +66,10 @@ class LljConfig:
     head: PidGains = field(default_factory=lambda: PidGains(kp=20.0, kd=1.0, ki=5.0))
     overrides: dict[str, PidGains] = field(default_factory=dict)
     # Back-calculation anti-windup rate k_aw, 1/s: how fast the integral bleeds off while the
-    # output is saturated.
-    anti_windup_rate: float = 20.0
+    # output is saturated. A gait that saturates its motors every step holds a mean error of
+    # (k_aw/ki)·mean(u − u_sat): at 20 the fast gait's knees and ankles sat 0.07 rad off target
+    # (docs/llj.md, "Anti-windup").
+    anti_windup_rate: float = 1.0
 
     def validate(self) -> None:
         if self.mode not in MODES:
@@ -128,7 +130,7 @@ class JointPid(Diagram):
     """
 
     def __init__(self, kp, kd, ki, effort_limits, mode: str = "implicit_pd",
-                 anti_windup_rate: float = 20.0, time_step: float = 0.0, back_emf=None):
+                 anti_windup_rate: float = 1.0, time_step: float = 0.0, back_emf=None):
         super().__init__()
         if mode not in MODES:
             raise InputError(f"JointPid mode must be one of {MODES}, got {mode!r}")
