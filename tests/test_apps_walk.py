@@ -243,11 +243,11 @@ def test_cpg_walk_against_its_teacher():
 
 @pytest.mark.slow
 def test_feedback_pathways_keep_the_walk_up():
-    # Open loop the CPG walk falls within 8 s down a 2° slope; closed loop it walks down it,
-    # and survives a forward push of 1 N·s (0.1 s at t = 3 s).
+    # Open loop the CPG walk falls within 8 s down a 3° slope (at 3.9 s; it walks down 2°);
+    # closed loop it walks down it, and survives a forward push of 1 N·s (0.1 s at t = 3 s).
     for feedback in (False, True):
         downhill = WalkScenario(simulation_duration=8.0, feedback_pathways=feedback)
-        downhill.world.slope_deg = -2.0
+        downhill.world.slope_deg = -3.0
         assert run_walk(downhill).summary["fell"] != feedback
     pushed = WalkScenario(simulation_duration=8.0)
     pushed.push.impulse_Ns, pushed.push.start_s = 1.0, 3.0
