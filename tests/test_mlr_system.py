@@ -9,8 +9,16 @@ import pytest
 from drake_cpg.cpg.policy import NAMES, Policy
 from drake_cpg.errors import InputError
 from drake_cpg.io import load_yaml_typed
-from drake_cpg.mlr.mapping import GaitFigures
-from drake_cpg.mlr.system import KNOTS, MlrParams, MlrPolicy, default_knots, policy_at
+from drake_cpg.mlr.mapping import GaitFigures, gait_weights
+from drake_cpg.mlr.system import (
+    KNOTS,
+    GaitStimulation,
+    MlrParams,
+    MlrPolicy,
+    default_grid,
+    default_knots,
+    policy_at,
+)
 
 GAIT = GaitFigures(taught_curvature=0.85, speed_mps=0.17)
 TURN, STEP, TEMPO = (NAMES.index(n) for n in ("turn", "step_amplitude", "frequency_scale"))
@@ -78,3 +86,90 @@ def test_parameter_files_load_and_are_checked(tmp_path):
         f.write_text(text)
         with pytest.raises(InputError, match=re.escape(message)):
             load_yaml_typed(f, MlrParams).validate()
+
+
+# --- the grid over curvature and speed ------------------------------------------------------
+
+GAITS = [GaitFigures(0.96, 0.1), GaitFigures(0.97, 0.15), GaitFigures(0.98, 0.3)]
+STIMULATION = GaitStimulation(["slow", "default", "fast"], [[0.1, 0.15], [0.15, 0.3]])
+
+
+def test_the_policy_is_bilinear_over_curvature_and_speed():
+    # Swapped axes or a curvature-major reading of the speed-major rows change these.
+    rows = np.tile(Policy().vector(), (2 * len(KNOTS), 1))
+    rows[:len(KNOTS), TURN] = [0.0, 0.4, 0.8, 1.6]  # at 0.1 m/s
+    rows[len(KNOTS):, TURN] = [0.0, 0.6, 1.2, 2.4]  # at 0.3 m/s
+    rows[len(KNOTS):, STEP] = 1.4
+    at = lambda kappa, sigma: policy_at(rows, np.array(KNOTS), kappa, [0.1, 0.3], sigma)  # noqa: E731
+    assert at(0.75, 0.2)[TURN] == pytest.approx((0.6 + 0.9) / 2)
+    assert at(0.75, 0.2)[STEP] == pytest.approx(1.2)
+    assert at(-0.5, 0.3)[TURN] == pytest.approx(-0.6)
+    assert at(0.5, 0.05)[STEP] == pytest.approx(0.9)  # extrapolated below the lowest speed
+
+
+def test_the_untrained_grid_is_the_hand_speed_map():
+    # A speed knot missing at a kink of the map, the yaw rate of one gait instead of the
+    # blend, or the turn of the wrong gait's taught curvature break these.
+    params = default_grid(GAITS, STIMULATION)
+    assert params.speeds == pytest.approx([0.05, 0.1, 0.15, 0.3])
+    mlr = MlrPolicy(params, GAITS)
+    for kappa, sigma in ((0.0, 0.05), (0.5, 0.075), (1.0, 0.1), (-0.7, 0.125), (0.3, 0.2),
+                         (2.0, 0.3)):
+        ctx = mlr.CreateDefaultContext()
+        mlr.command_input.FixValue(ctx, [kappa, sigma])
+        policy = mlr.policy_output.Eval(ctx)
+        weights = mlr.gait_weights_output.Eval(ctx)
+        np.testing.assert_allclose(weights, gait_weights(sigma, STIMULATION.crossfades))
+        blend = GaitFigures.blend(GAITS, weights)
+        assert policy[STEP] == pytest.approx(min(sigma / 0.1, 1.0))
+        assert policy[TEMPO] == pytest.approx(1.0)
+        # 1/κ_taught of a blend is not linear in σ: the grid's turn is the hand map's to 0.1 %.
+        assert policy[TURN] == pytest.approx(kappa / blend.taught_curvature, rel=1e-3)
+        assert mlr.yaw_rate_command_output.Eval(ctx)[0] == pytest.approx(kappa * sigma)
+
+
+def test_speed_limits_keep_the_fast_gait_off_tight_arcs():
+    params = default_grid(GAITS, STIMULATION, speed_limits=[0.3, 0.3, 0.3, 0.15])
+    assert params.stimulation(2.0, 0.3) == 0.15 and params.stimulation(-2.0, 0.3) == 0.15
+    assert params.stimulation(1.5, 0.3) == pytest.approx(0.225)
+    assert params.stimulation(0.5, 0.2) == 0.2
+    mlr = MlrPolicy(params, GAITS)
+    ctx = mlr.CreateDefaultContext()
+    mlr.command_input.FixValue(ctx, [-2.0, 0.3])
+    np.testing.assert_allclose(mlr.gait_weights_output.Eval(ctx), [0.0, 1.0, 0.0])
+
+
+def test_a_curvature_only_file_loads_as_one_speed(tmp_path):
+    # What train wrote before speeds: the same policy at every speed, the walk's one gait.
+    f = tmp_path / "policy.yaml"
+    f.write_text("curvatures: [0.0, 1.0]\npolicies:\n  - {turn: 0.1}\n  - {turn: 1.2}\n")
+    params = load_yaml_typed(f, MlrParams).validate()
+    assert params.rows == 1
+    mlr = MlrPolicy(params, GAIT)
+    for speed in (0.1, 0.3):
+        policy, yaw, weights = mlr.command_policy(mlr.CreateDefaultContext(), 0.5, speed)
+        assert policy[TURN] == pytest.approx(0.65) and list(weights) == [1.0]
+        assert yaw == pytest.approx(0.5 * GAIT.speed_mps)
+
+
+@pytest.mark.parametrize("fields, message", [
+    (dict(speeds=[0.2, 0.1]), "mlr.speeds must increase"),
+    (dict(speeds=[0.1, float("nan")]), "mlr.speeds[1]"),
+    (dict(speeds=[0.0, 0.1]), "mlr.speeds[0]"),
+    (dict(speeds=[0.1, 0.2], n=4), "4 curvatures × 2 speeds, 4 policies"),
+    (dict(speed_limits=[0.3, 0.3]), "one per knot curvature (4), got 2"),
+    (dict(gaits=GaitStimulation(["slow", "fast"], [])), "2 networks need 1 crossfades"),
+    (dict(gaits=GaitStimulation(["a", "b", "c"], [[0.1, 0.2], [0.15, 0.3]])),
+     "increase without overlapping"),
+    (dict(gaits=GaitStimulation(["a", "b"], [[0.2, 0.1]])), "increase without overlapping")])
+def test_bad_grids_are_refused(fields, message):
+    n = fields.pop("n", None)
+    rows = max(1, len(fields.get("speeds", [])))
+    params = MlrParams(policies=[Policy()] * (n or rows * len(KNOTS)), **fields)
+    with pytest.raises(InputError, match=re.escape(message)):
+        params.validate()
+
+
+def test_the_mlr_refuses_figures_of_other_gaits_than_it_weighs():
+    with pytest.raises(InputError, match="weighs 3 gait"):
+        MlrPolicy(default_grid(GAITS, STIMULATION), GAITS[:2])

@@ -168,7 +168,7 @@ def initial_mlr(config: TrainConfig, gait: GaitFigures) -> MlrParams:
         return default_knots(gait, curvatures=config.knots())
     if config.init == "straight":
         flat = Policy(turn=0.0, heading_gain=0.0)
-        return MlrParams(config.knots(), [flat] * len(config.knots())).validate()
+        return MlrParams(config.knots(), policies=[flat] * len(config.knots())).validate()
     params = load_yaml_typed(config.init, MlrParams).validate()
     if params.curvatures != config.knots():
         raise InputError(f"{config.init} has knots at {params.curvatures}; training needs "
@@ -228,7 +228,7 @@ class Training:
         """The initial MLR with one knot's learned entries replaced."""
         matrix = self.init.matrix()
         matrix[knot, self.entries[knot]] = entries
-        return MlrParams(list(self.knots), [Policy.from_vector(v) for v in matrix])
+        return MlrParams(list(self.knots), policies=[Policy.from_vector(v) for v in matrix])
 
     def best_mlr(self) -> MlrParams:
         """Per knot the best of its initial policy and every candidate walked, by the mean
@@ -238,7 +238,7 @@ class Training:
             _, entries = self._best(i)
             if entries is not None:
                 matrix[i, self.entries[i]] = entries
-        return MlrParams(list(self.knots), [Policy.from_vector(v) for v in matrix])
+        return MlrParams(list(self.knots), policies=[Policy.from_vector(v) for v in matrix])
 
     def _best(self, knot: int, iterations: int | None = None):
         """(objective, entries) of the knot's best candidate within the first `iterations`

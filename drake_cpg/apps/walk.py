@@ -42,7 +42,7 @@ from drake_cpg.llj.builders import AddNaoWithLlj, ConnectDesiredState
 from drake_cpg.llj.pid import LljConfig
 from drake_cpg.mlr.mapping import GaitFigures
 from drake_cpg.mlr.payoff import PayoffConfig
-from drake_cpg.mlr.system import KNOTS, MlrParams, MlrPolicy, default_knots, policy_at
+from drake_cpg.mlr.system import KNOTS, MlrParams, MlrPolicy, default_knots
 from drake_cpg.nao.attitude import AddTorsoAttitude
 from drake_cpg.nao.camera import AddNaoCamera, NaoCamera
 from drake_cpg.nao.disturbances import AddTorsoPush, PushConfig
@@ -131,7 +131,7 @@ class WalkScenario:
         if self.mlr is not None:
             return self.mlr
         if not self.use_default_turn:
-            return MlrParams(list(KNOTS), [self.policy] * len(KNOTS))
+            return MlrParams(list(KNOTS), policies=[self.policy] * len(KNOTS))
         return default_knots(gait, self.policy)
 
 
@@ -163,7 +163,7 @@ class WalkingDiagram:
         ones): the MLR's at the HLDU's first command."""
         params, path = params or self.params, path or self.path
         kappa = self.hldu.start_state(path)[0]
-        return Policy.from_vector(policy_at(params.matrix(), self.mlr.curvatures, kappa))
+        return Policy.from_vector(params.policy_vector(kappa, path.speed))
 
     def set_episode(self, root_context, params: MlrParams, path: PathSpec) -> None:
         """Makes a context (at its defaults) start a walk under other MLR parameters and on
@@ -177,7 +177,8 @@ class WalkingDiagram:
         mlr_context = self.mlr.GetMyMutableContextFromRoot(root_context)
         self.mlr.set_knots(mlr_context, params.matrix())
         self.hldu.set_path(self.hldu.GetMyMutableContextFromRoot(root_context), path)
-        policy, yaw_rate = self.mlr.command_policy(mlr_context, self.hldu.start_state(path)[0])
+        policy, yaw_rate, _ = self.mlr.command_policy(
+            mlr_context, self.hldu.start_state(path)[0], path.speed)
         start = self.cpg.start_targets(policy)
         if self.holds is None:
             self.cpg.SetStart(self.cpg.GetMyMutableContextFromRoot(root_context), policy,
@@ -217,8 +218,7 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
         felt = noise.sensors
     hldu = builder.AddNamedSystem("hldu", Hldu(path, config,
                                                nao.plant.num_multibody_states()))
-    start_policy = policy_at(params.matrix(), np.array(params.curvatures),
-                             hldu.start_state(path)[0])
+    start_policy = params.policy_vector(hldu.start_state(path)[0], path.speed)
     cpg = builder.AddNamedSystem("cpg", MakeCpgLayer(
         net, scenario.feedback_pathways, scenario.onset_s,
         time_step=time_step if scenario.cpg_discrete else 0.0,

@@ -1,14 +1,23 @@
-"""What the MLR knows of the taught gait, and its hand-designed turn (docs/walking.md):
+"""What the MLR knows of the taught gaits, its hand-designed turn (docs/walking.md), and how
+its stimulation level weighs the basic gaits (docs/mlr.md, "Speed"):
 
     turn = κ / κ_taught
 
 κ (1/m, + left) is the path's curvature, κ_taught the curvature the taught arc really walked.
-The MLR knows the CPG only through these figures of the taught gait (`GaitFigures.of(set)`
+The MLR knows the CPG only through these figures of each taught gait (`GaitFigures.of(set)`
 reads them from its metrics); drake_cpg.mlr.system builds the MLR on them.
+
+The gaits are ordered slow to fast, and a crossfade [a, b] (m/s) lies between each gait and
+the next. At stimulation σ the next gait's weight is clip((σ − a)/(b − a), 0, 1) across its
+crossfade, and a gait alone between them: a crossfade with a = b is a switch. Crossfades from
+one gait's speed to the next one's (the default) blend so that Σ u_g v_g = σ.
 """
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+
+import numpy as np
 
 from drake_cpg.errors import InputError
 
@@ -36,7 +45,30 @@ class GaitFigures:
                              f"(drake-cpg teach)")
         return GaitFigures(float(taught), float(speed))
 
+    @staticmethod
+    def blend(figures: Sequence["GaitFigures"], weights) -> "GaitFigures":
+        """The figures of gaits blended with `weights` (one per gait, summing to 1). One gait
+        at weight 1 gives its own figures exactly."""
+        w = np.asarray(weights, dtype=float)
+        if len(figures) == 1:
+            return figures[0]
+        return GaitFigures(float(w @ [f.taught_curvature for f in figures]),
+                           float(w @ [f.speed_mps for f in figures]))
+
 
 def default_turn(curvature: float, gait: GaitFigures) -> float:
     """The policy's turn for a path of `curvature` (1/m, + left): 1 at the taught curvature."""
     return curvature / gait.taught_curvature
+
+
+def gait_weights(stimulation: float, crossfades: Sequence[Sequence[float]]) -> np.ndarray:
+    """The weights (len(crossfades) + 1, slow to fast) of the basic gaits at `stimulation`
+    (m/s): the module docstring's crossfades."""
+    u = np.zeros(len(crossfades) + 1)
+    for g, (a, b) in enumerate(crossfades):
+        if stimulation < b:
+            lam = (stimulation - a) / (b - a) if stimulation > a else 0.0
+            u[g], u[g + 1] = 1.0 - lam, lam
+            return u
+    u[-1] = 1.0
+    return u
