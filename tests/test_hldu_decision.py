@@ -4,6 +4,7 @@ its seeded perception noise; the system alone, inputs fixed, one update at a tim
 import numpy as np
 import pytest
 
+from drake_cpg.errors import InputError
 from drake_cpg.hldu.decision import Hldu, HlduConfig, steer
 from drake_cpg.hldu.paths import MIN_TURN_RADIUS_M, PathSpec
 
@@ -121,3 +122,20 @@ def test_perception_noise_depends_on_the_seed_and_the_step_only():
     context.SetDiscreteState(state)
     _update(hldu, context)
     assert hldu.path_errors_output.Eval(context)[0] == first[6, 0]
+
+
+def test_waypoint_speeds_are_commanded_where_the_robot_is():
+    # A speed read by waypoint index instead of arc length, or the path's constant speed
+    # instead of its waypoints', changes these. Along the x axis arc length is x.
+    path = PathSpec(kind="spline", waypoints=[[0, 0, 0.1], [1, 0, 0.3], [3, 0, 0.2]])
+    hldu, context = _ground_truth(HlduConfig(), _pose(0.0, 0.0), path)
+    assert hldu.command_output.Eval(context)[1] == pytest.approx(0.1)
+    speeds = {}
+    for x in np.arange(0.1, 3.55, 0.1):  # walked along: the HLDU tracks its progress
+        hldu.nao_state_input.FixValue(context, _pose(x, 0.0))
+        _update(hldu, context)
+        speeds[round(x, 1)] = hldu.command_output.Eval(context)[1]
+    assert [speeds[x] for x in (0.5, 2.0, 3.5)] == pytest.approx([0.2, 0.25, 0.2], abs=1e-3)
+    # The vision mode does not know how far along it is: refused, not the first speed kept.
+    with pytest.raises(InputError, match="waypoint speeds need the ground-truth HLDU"):
+        Hldu(path, HlduConfig(mode="vision"))

@@ -12,6 +12,7 @@ from drake_cpg.hldu.paths import (
     MIN_TURN_RADIUS_M,
     PathSpec,
     closest_point,
+    command_speed,
     curvature,
     curvature_ahead,
     end_reached,
@@ -325,6 +326,12 @@ def test_path_spec_from_yaml():
      "less"),
     (PathSpec("arc", waypoints=[[0, 0], [1, 0]]), "waypoints are given but the path kind is 'arc'"),
     (PathSpec(speed=0.0), "speed must be > 0"),
+    (PathSpec("spline", waypoints=[[0, 0, 0.1], [1, 0]]),
+     r"waypoint 1 must be \[x, y\] or \[x, y, v\] like waypoint 0"),
+    (PathSpec("spline", waypoints=[[0, 0, 0.1], [1, 0, 0.0]]),
+     "the speed of waypoint 1 must be > 0"),
+    (PathSpec("spline", waypoints=[[0, 0, float("nan")], [1, 0, 0.1]]),
+     "the speed of waypoint 0 must be finite"),
 ])
 def test_bad_paths(spec, msg):
     with pytest.raises(InputError, match=msg) as e:
@@ -353,6 +360,16 @@ def test_bad_waypoint_files(tmp_path, text, msg):
     with pytest.raises(InputError, match=msg) as e:
         load_waypoints(f)
     assert "\n" not in str(e.value)
+
+
+def test_waypoint_speeds_are_linear_in_arc_length():
+    # Between waypoints by arc length, not by x or by index: a bend puts them apart.
+    path = PathSpec("spline", waypoints=[[0, 0, 0.1], [1, 0, 0.2], [2, 0.5, 0.3]])
+    s = make_path(path).waypoint_s
+    assert s[2] - s[1] > 1.1  # the second leg is longer than its 1 m in x
+    np.testing.assert_allclose(command_speed(path, [0.0, s[1] / 2, s[1], (s[1] + s[2]) / 2, 9.0]),
+                               [0.1, 0.15, 0.2, 0.25, 0.3], atol=1e-9)
+    assert list(command_speed(PathSpec(speed=0.17), [0.0, 3.0])) == [0.17, 0.17]
 
 
 def test_waypoint_file(tmp_path):

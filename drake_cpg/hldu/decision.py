@@ -25,7 +25,7 @@ Modes:
 | nao_state (input, ground-truth) | plant's | m, quaternion | the plant's state |
 | path_estimate (input, vision) | 3 | m, rad, 1/m | e_y, e_ψ, κ_ahead as seen |
 | path_lost (input, vision) | 1 | 0/1 | no path in the vision's memory |
-| command (output) | 2 | 1/m, m/s | κ_cmd, the path's commanded speed |
+| command (output) | 2 | 1/m, m/s | κ_cmd, the path's commanded speed where the robot is |
 | path_errors (output) | 3 | m, rad, 0/1 | e_y, e_ψ as the HLDU perceives them, lost |
 """
 
@@ -103,6 +103,7 @@ class Hldu(LeafSystem):
     def __init__(self, path: paths.PathSpec, config: HlduConfig, plant_state_size: int = 0):
         super().__init__()
         self.config = config.validate()
+        self._check_speeds(path)
         # The path is a parameter: a run sets another one in its context (set_path).
         self._path_index = self.DeclareAbstractParameter(AbstractValue.Make(_Path(path)))
         # State: [κ_cmd, e_y, e_ψ, lost, progress s (m), step].
@@ -121,6 +122,11 @@ class Hldu(LeafSystem):
         self.path_errors_output = self.DeclareVectorOutputPort(
             "path_errors", 3, self.CalcErrors, ticket)
 
+    def _check_speeds(self, path: paths.PathSpec) -> None:
+        if self.config.mode == "vision" and paths.has_speed_profile(path):
+            raise InputError("waypoint speeds need the ground-truth HLDU: the vision mode does "
+                             "not track how far along the path the robot is")
+
     def start_state(self, path: paths.PathSpec) -> np.ndarray:
         """The state at t = 0 on `path`: κ_cmd its curvature ahead of the start pose."""
         ahead = paths.curvature_ahead(_Path(path).geometry, np.zeros((1, 2)),
@@ -132,6 +138,7 @@ class Hldu(LeafSystem):
 
     def set_path(self, context, path: paths.PathSpec) -> None:
         """Makes a context (at t = 0) walk another path."""
+        self._check_speeds(path)
         context.get_mutable_abstract_parameter(self._path_index).set_value(_Path(path))
         context.SetDiscreteState(self._state, self.start_state(path))
 
@@ -163,8 +170,8 @@ class Hldu(LeafSystem):
         discrete_state.set_value(self._state, [kappa, lateral, heading, lost, s, step + 1])
 
     def CalcCommand(self, context, output):
-        output.SetFromVector([context.get_discrete_state(self._state).get_value()[0],
-                              self.path(context).speed])
+        kappa, *_, s, _ = context.get_discrete_state(self._state).get_value()
+        output.SetFromVector([kappa, paths.command_speed(self.path(context), [s])[0]])
 
     def CalcErrors(self, context, output):
         output.SetFromVector(context.get_discrete_state(self._state).get_value()[1:4])

@@ -200,7 +200,7 @@ class Spline(Open):
         self._node_s, self._ds = s_nodes, float(s_nodes[1])
         self._node_h = np.unwrap(np.angle(poly(s_nodes, 1)))
         self._node_rot = np.exp(-1j * self._node_h)
-        self._waypoint_s = np.interp(u, ug, sg)  # arc lengths of the waypoints, m
+        self.waypoint_s = np.interp(u, ug, sg)  # arc lengths of the waypoints, m
         super().__init__(float(s_nodes[-1]))
         # The curvature at the nodes, and the mean between them (the heading turned over a
         # node spacing): a hairpin shorter than a spacing turns by ~π between two nodes.
@@ -209,7 +209,7 @@ class Spline(Open):
         kappa[1:] = np.maximum(kappa[1:], turned)
         worst = int(kappa.argmax())
         if kappa[worst] > MAX_CURVATURE:
-            i = int(np.abs(self._waypoint_s - self._node_s[worst]).argmin())
+            i = int(np.abs(self.waypoint_s - self._node_s[worst]).argmin())
             raise InputError(
                 f"the spline turns tighter than the robot can walk near waypoint {i} "
                 f"({point_text(waypoints[i])}): radius {1.0 / kappa[worst]:.3g} m or less, "

@@ -9,6 +9,9 @@ Every path starts at the origin heading +x (the robot's start pose):
 | `s-curve`  | arc of `radius` turning `turn` by `arc_angle`, then back      | 2·angle·radius |
 | `spline`   | C2 cubic through `waypoints` (the first (0, 0)) leaving along +x | its own     |
 
+A path's commanded speed is its `speed`, or, for a spline whose waypoints are [x, y, v], the
+waypoints' speeds v (m/s), linear in arc length between them (`command_speed`).
+
 A PathSpec (YAML) is built once into a PathGeometry by `make_path` (cached); every query takes
 either, and arrays: arc lengths s (N,) m from the start, positions xy (N, 2) m, yaw (N,) rad.
 
@@ -26,7 +29,8 @@ either, and arrays: arc lengths s (N,) m from the start, positions xy (N, 2) m, 
 | `path_length(path)`                       | m; inf for straight and arc                     |
 | `end_reached(path, s)`                    | s at the end (N,) bool                          |
 | `fit_circle(xy)`                          | centre (2,) m, radius m                         |
-| `load_waypoints(file)`                    | (N, 2) m from `waypoints: [[x, y], ...]`        |
+| `command_speed(spec, s)`                  | commanded speed (N,) m/s at arc lengths s       |
+| `load_waypoints(file)`                    | (N, 2) m, or (N, 3) with speeds, from a file    |
 
 Rows of xy are independent points everywhere except in `progress`, which reads them as one
 trajectory; pass its result as `s` to measure the errors at the robot's tracked point. Open
@@ -73,7 +77,8 @@ class PathSpec:
     # s-curve: the heading change of each of its two arcs, rad (<= π). With radius 1 m: 4 m of
     # path, 20–24 s of walking at the NAO's 0.17–0.2 m/s.
     arc_angle: float = 2.0
-    # spline: [[x, y], ...] m, the first one the start [0, 0] (required, not added).
+    # spline: [[x, y], ...] m, the first one the start [0, 0] (required, not added); or
+    # [[x, y, v], ...] with the commanded speed v (m/s) at each waypoint, instead of `speed`.
     waypoints: list[list[float]] = field(default_factory=list)
 
     def validate(self) -> None:
@@ -99,16 +104,21 @@ def _turn_sign(turn: str) -> float:
 
 
 def _check_waypoints(rows, where: str = "") -> np.ndarray:
-    """Spline waypoints as an (N, 2) array, or InputError (prefixed by `where`) naming the
-    problem: not [x, y] pairs, fewer than 2, not finite, not starting at (0, 0), a point
-    repeating the one before it."""
-    odd = next((i for i, p in enumerate(rows) if np.size(p) != 2), None)
+    """Spline waypoints as an (N, 2) array, or (N, 3) with their speeds, or InputError
+    (prefixed by `where`) naming the problem: not all [x, y] or all [x, y, v] rows of numbers,
+    fewer than 2, not finite, not starting at (0, 0), a point repeating the one before it, a
+    speed out of range."""
+    width = np.size(rows[0]) if len(rows) else 2
+    odd = next((i for i, p in enumerate(rows) if np.size(p) != width or width not in (2, 3)),
+               None)
     if odd is not None:
-        raise InputError(f"{where}waypoint {odd} must be [x, y], got {rows[odd]!r}")
+        raise InputError(f"{where}waypoint {odd} must be [x, y] or [x, y, v] like waypoint 0, "
+                         f"got {rows[odd]!r}")
     try:
-        xy = np.array(rows, dtype=float).reshape(-1, 2)
+        points = np.array(rows, dtype=float).reshape(-1, width)
     except (TypeError, ValueError):
         raise InputError(f"{where}waypoints must be [x, y] pairs of numbers") from None
+    xy = points[:, :2]
     if len(xy) < 2:
         raise InputError(f"{where}a spline needs at least 2 waypoints, got {len(xy)}")
     bad = ~np.isfinite(xy).all(axis=1)
@@ -122,7 +132,22 @@ def _check_waypoints(rows, where: str = "") -> np.ndarray:
     if repeat.any():
         i = int(repeat.argmax()) + 1
         raise InputError(f"{where}waypoint {i} repeats waypoint {i - 1} ({point_text(xy[i])})")
-    return xy
+    for i, v in enumerate(points[:, 2] if width == 3 else ()):
+        require_finite(f"{where}the speed of waypoint {i}", v, positive=True, hi=2.0)
+    return points
+
+
+def has_speed_profile(spec: PathSpec) -> bool:
+    """Whether `spec` commands its speed per waypoint (a spline of [x, y, v] rows)."""
+    return spec.kind == "spline" and len(spec.waypoints) > 0 and np.size(spec.waypoints[0]) == 3
+
+
+def command_speed(spec: PathSpec, s) -> np.ndarray:
+    """The commanded speed (N,) m/s at arc lengths `s` (N,) m along `spec` (module docstring)."""
+    s = np.asarray(s, dtype=float)
+    if not has_speed_profile(spec):
+        return np.full(s.shape, float(spec.speed))
+    return np.interp(s, make_path(spec).waypoint_s, np.asarray(spec.waypoints)[:, 2])
 
 
 @dataclass
@@ -131,7 +156,8 @@ class _WaypointFile:
 
 
 def load_waypoints(path) -> np.ndarray:
-    """Spline waypoints (N, 2) m from a YAML file `waypoints: [[0, 0], [x, y], ...]`."""
+    """Spline waypoints (N, 2) m, or (N, 3) with their speeds (m/s), from a YAML file
+    `waypoints: [[0, 0], [x, y], ...]` (or `[[0, 0, v], [x, y, v], ...]`)."""
     if not Path(path).is_file():
         raise InputError(f"waypoints file not found: {path}")
     return _check_waypoints(load_yaml_typed(path, _WaypointFile).waypoints, f"{path}: ")
@@ -153,7 +179,7 @@ def make_path(spec: PathSpec) -> PathGeometry:
     try:
         rows = tuple(tuple(p) for p in spec.waypoints)
     except TypeError:  # a row that is a single number, which the check names
-        return Spline(_check_waypoints(spec.waypoints))
+        return Spline(_check_waypoints(spec.waypoints)[:, :2])
     return _build("spline", rows)
 
 
@@ -162,7 +188,7 @@ def _build(kind: str, *shape) -> PathGeometry:
     if kind == "straight":
         return Straight()
     if kind == "spline":
-        return Spline(_check_waypoints(shape[0]))
+        return Spline(_check_waypoints(shape[0])[:, :2])
     radius, turn = require_finite("radius", shape[0], positive=True), _turn_sign(shape[1])
     if radius < MIN_TURN_RADIUS_M:
         raise InputError(f"{kind} radius {radius:g} m is tighter than the robot can walk "

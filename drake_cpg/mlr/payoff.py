@@ -7,8 +7,9 @@ weighted total; a fall subtracts a penalty. Formulas (docs/walking.md, "Payoff")
                stumbles and hops make it large, a rolling gait keeps it small
     precision  = exp(−e_rms / e_ref)          e_rms: RMS distance to the commanded path (m)
     speed      = max(0, 1 − |v − v_cmd| / v_cmd)
-        v: progress along the path per second (m/s), v_cmd the commanded speed: 1 at the
-           command, falling alike for walking slower and faster (0 standing or at 2·v_cmd)
+        v: progress along the path per second (m/s), v_cmd the commanded speed (per waypoint:
+           its mean over the walk's samples): 1 at the command, falling alike for walking
+           slower and faster (0 standing or at 2·v_cmd)
     total      = w_s·smoothness + w_p·precision + w_v·speed  (weights sum to 1)  − fall_penalty
 
 All terms are computed over the samples before a fall, so a trial that falls early is not
@@ -22,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drake_cpg.errors import InputError
-from drake_cpg.hldu.paths import PathSpec, lateral_error, progress
+from drake_cpg.hldu.paths import PathSpec, command_speed, has_speed_profile, lateral_error, progress
 from drake_cpg.io import require_finite
 
 
@@ -69,7 +70,9 @@ def speed(path: PathSpec, xy, t) -> float:
     if duration <= 0:
         return 0.0
     v = (s[-1] - s[0]) / duration
-    return float(max(0.0, 1.0 - abs(v - path.speed) / path.speed))
+    # A speed per waypoint: its mean over the walk, as the HLDU commanded it.
+    v_cmd = float(np.mean(command_speed(path, s))) if has_speed_profile(path) else path.speed
+    return float(max(0.0, 1.0 - abs(v - v_cmd) / v_cmd))
 
 
 def payoff(t, xy, gyro, foot_force_total, path: PathSpec, body_weight_N: float,
