@@ -33,22 +33,34 @@ def _net(name, offset, a1, a2=0.0, phase2=0.3):
         network.Neuron(1.0, a1, 0.0), network.Neuron(2.0, a2, phase2)])
 
 
-def _set():
-    nets = [_net(m, 0.01 * i, 0.1 + 0.01 * i) for i, m in enumerate(MOTORS)]
-    nets += [_net(TURN_PREFIX + "LHipYawPitch", 0.05, 0.1, 0.04),
-             _net(TURN_PREFIX + "LHipRoll", 0.02, 0.03, 0.0),
-             _net(TURN_PREFIX + "RHipRoll", -0.01, 0.05, 0.0),
-             _net(LOAD_NETWORK, 0.0, 0.8)]
-    return network.network_set(OMEGA, nets, [0.0] * len(nets), method="two-stage")
+def _set(omega=OMEGA, gain=1.0, lag=0.0):
+    """A small walking set; another gait: other tempo, waves and offsets × gain, harmonics and
+    load balance `lag` rad later."""
+    nets = [_net(m, 0.01 * i * gain, (0.1 + 0.01 * i) * gain, phase2=0.3 + lag)
+            for i, m in enumerate(MOTORS)]
+    nets += [_net(TURN_PREFIX + "LHipYawPitch", 0.05 * gain, 0.1 * gain, 0.04 * gain),
+             _net(TURN_PREFIX + "LHipRoll", 0.02 * gain, 0.03 * gain, 0.0),
+             _net(TURN_PREFIX + "RHipRoll", -0.01 * gain, 0.05 * gain, 0.0),
+             _net(LOAD_NETWORK, 0.1 * (gain - 1), 0.8, 0.3 * (gain - 1), 0.3 + lag)]
+    return network.network_set(omega, nets, [0.0] * (len(nets) - 1) + [lag],
+                               method="two-stage")
 
 
-def _context(layer, t=5.0, policy=None, gyro=(0, 0, 0), feet=(26.0, 26.0), yaw_cmd=0.0):
+def _gaits():
+    """Two gaits of the small set, the second faster (1.6 ω), larger, later."""
+    return [_set(), _set(1.6 * OMEGA, 1.5, 0.4)]
+
+
+def _context(layer, t=5.0, policy=None, gyro=(0, 0, 0), feet=(26.0, 26.0), yaw_cmd=0.0,
+             weights=None):
     ctx = layer.CreateDefaultContext()
     ctx.SetTime(t)
     layer.policy_input.FixValue(ctx, (policy or Policy()).vector())
     layer.gyro_input.FixValue(ctx, np.array(gyro, dtype=float))
     layer.foot_forces_input.FixValue(ctx, np.array(feet, dtype=float))
     layer.yaw_rate_command_input.FixValue(ctx, [yaw_cmd])
+    layer.gait_weights_input.FixValue(ctx, layer.initial_weights if weights is None
+                                      else np.asarray(weights, dtype=float))
     return ctx
 
 
@@ -165,7 +177,8 @@ def test_heading_integral_does_not_wind_up_while_the_turn_is_clipped():
     builder = DiagramBuilder()
     cpg = builder.AddSystem(ContinuousCpgLayer(_set(), feedback=True, onset_s=0.0))
     for port, value in ((cpg.policy_input, Policy().vector()), (cpg.foot_forces_input, [0, 0]),
-                        (cpg.gyro_input, [0, 0, 1.0]), (cpg.yaw_rate_command_input, [0.0])):
+                        (cpg.gyro_input, [0, 0, 1.0]), (cpg.yaw_rate_command_input, [0.0]),
+                        (cpg.gait_weights_input, [1.0])):
         builder.Connect(builder.AddSystem(ConstantVectorSource(value)).get_output_port(), port)
     sim = Simulator(builder.Build())
     sim.AdvanceTo(3.0)
@@ -173,16 +186,21 @@ def test_heading_integral_does_not_wind_up_while_the_turn_is_clipped():
     assert psi == pytest.approx(TURN_LIMIT / k, rel=1e-3)
 
 
-def test_desired_rates_are_the_time_derivative_of_the_targets():
+@pytest.mark.parametrize("gaits", [1, 2])
+def test_desired_rates_are_the_time_derivative_of_the_targets(gaits):
     # Smooth inputs that move every pathway: the onset ramp (first second), a heading error
-    # driving the turn, a rocking torso, a shifting foot load.
-    layer = ContinuousCpgLayer(_set(), feedback=True, onset_s=1.0)
+    # driving the turn, a rocking torso, a shifting foot load; with two gaits blended, each
+    # gait's rates (a rate term missing for gaits after the first would show).
+    sets, weights = ([_set()], [1.0]) if gaits == 1 else (_gaits(), [0.35, 0.65])
+    layer = ContinuousCpgLayer(sets, feedback=True, onset_s=1.0, initial_weights=weights)
     policy = Policy(turn=0.6, heading_gain=4.0, phase_reset_gain=3.0, gyro_pitch_gain=0.2,
                     gyro_roll_gain=0.2)
     builder = DiagramBuilder()
     cpg = builder.AddSystem(layer)
     builder.Connect(builder.AddSystem(ConstantVectorSource(policy.vector())).get_output_port(),
                     cpg.policy_input)
+    builder.Connect(builder.AddSystem(ConstantVectorSource(weights)).get_output_port(),
+                    cpg.gait_weights_input)
     builder.Connect(builder.AddSystem(ConstantVectorSource([0.05])).get_output_port(),
                     cpg.yaw_rate_command_input)
     gyro = builder.AddSystem(Sine([0.4, 0.5, 0.3], [3.0, 4.0, 2.5], [0.0, 1.0, 2.0], 3))
@@ -240,14 +258,35 @@ def test_foot_loading_entrains_the_rhythm():
     assert _phase_rate(off, math.pi / 2, feet=(52.0, 0.0)) == pytest.approx(OMEGA, rel=1e-6)
 
 
-def test_taylor_approximation_matches_finite_differences():
-    layer = ContinuousCpgLayer(_set(), feedback=True)
+@pytest.mark.parametrize("gaits", [1, 2])
+def test_taylor_approximation_matches_finite_differences(gaits):
+    sets, weights = ([_set()], [1.0]) if gaits == 1 else (_gaits(), [0.35, 0.65])
+    layer = ContinuousCpgLayer(sets, feedback=True, initial_weights=weights)
     # Off the cycle, mid-onset, loaded feet, a turn and a heading error: every term acts.
     ctx = _context(layer, t=0.6, policy=Policy(turn=0.4), gyro=(0.2, -0.3, 0.1),
                    feet=(40.0, 12.0), yaw_cmd=0.05)
     ctx.SetContinuousState(_state(layer, psi=0.03, g=(0.1, -0.2), theta0=0.7) * 1.05)
     approx = FirstOrderTaylorApproximation(layer, ctx)
     assert_matches_finite_differences(approx.A(), layer, ctx)
+    # ∂/∂u, the gait weights (through the AutoDiffXd layer: its Python kernels on stacked
+    # readouts), against central differences of the rates and the targets.
+    port = layer.gait_weights_input
+    approx = FirstOrderTaylorApproximation(layer, ctx, input_port_index=port.get_index())
+    probe, h = ctx.Clone(), 1e-6
+    columns = []
+    for g in range(gaits):
+        pair = []
+        for sign in (1.0, -1.0):
+            u = np.array(weights, dtype=float)
+            u[g] += sign * h
+            port.FixValue(probe, u)
+            pair.append(np.concatenate([layer.EvalTimeDerivatives(probe).CopyToVector(),
+                                        layer.desired_state_output.Eval(probe)]))
+        columns.append((pair[0] - pair[1]) / (2 * h))
+    numeric = np.column_stack(columns)
+    analytic = np.vstack([approx.B(), approx.D()])
+    assert np.abs(numeric).max() > 0.1  # the weights move the layer
+    np.testing.assert_allclose(analytic, numeric, atol=1e-5 * np.abs(numeric).max())
 
 
 def test_missing_networks_are_refused():
@@ -261,29 +300,35 @@ def test_missing_networks_are_refused():
         ContinuousCpgLayer(network.network_set(OMEGA, lonely, method="two-stage"))
 
 
-def _driven_layer(time_step, net=None):
+def _driven_layer(time_step, net=None, weights=None, theta0=0.0, duration=1.5):
     """The layer under moving inputs (sampled at 100 Hz: by zero-order holds before the
     continuous layer, by the discrete layer itself); returns its held targets every 1 ms for
-    1.5 s."""
+    `duration` s. `net`: a set or the gaits' sets; `weights`: (start, centre, swing), the gait
+    weights held at t = 0 and then centre + swing · sin(4t) (default: gait 0 alone);
+    `theta0`: the root's phase at t = 0 (rad)."""
     h = 1e-3
     net = net or _set()
+    gaits = 1 if isinstance(net, network.LcpgnnSet) else len(net)
+    start_u, centre, swing = weights or (np.eye(gaits)[0], np.eye(gaits)[0], np.zeros(gaits))
     start = Policy(turn=0.6)
     layer = MakeCpgLayer(net, feedback=True, onset_s=1.0, time_step=time_step,
-                         initial_policy=start.vector())
+                         initial_policy=start.vector(), initial_weights=start_u)
     policy = Policy(turn=0.6, heading_gain=4.0, phase_reset_gain=3.0, gyro_pitch_gain=0.2)
     builder = DiagramBuilder()
     cpg = builder.AddSystem(layer)
     inputs = [(cpg.policy_input, ConstantVectorSource(policy.vector()), start.vector()),
               (cpg.yaw_rate_command_input, ConstantVectorSource([0.05]), [0.05])]
-    for port, amplitude, bias in ((cpg.gyro_input, [0.4, 0.5, 0.3], [0, 0, 0]),
-                                  (cpg.foot_forces_input, [10.0, -10.0], [26.0, 26.0])):
+    for port, amplitude, bias, rate in (
+            (cpg.gyro_input, [0.4, 0.5, 0.3], [0, 0, 0], 3.0),
+            (cpg.foot_forces_input, [10.0, -10.0], [26.0, 26.0], 3.0),
+            (cpg.gait_weights_input, swing, centre, 4.0)):
         n = len(bias)
-        wave = builder.AddSystem(Sine(amplitude, [3.0] * n, [0.0] * n, n))
+        wave = builder.AddSystem(Sine(amplitude, [rate] * n, [0.0] * n, n))
         total = builder.AddSystem(Adder(2, n))
         builder.Connect(wave.get_output_port(0), total.get_input_port(0))
         builder.Connect(builder.AddSystem(ConstantVectorSource(bias)).get_output_port(),
                         total.get_input_port(1))
-        inputs.append((port, total, np.zeros(n)))
+        inputs.append((port, total, start_u if port is cpg.gait_weights_input else np.zeros(n)))
     holds = []
     for port, source, initial in inputs:
         source = source if source in builder.GetSystems() else builder.AddSystem(source)
@@ -306,16 +351,29 @@ def _driven_layer(time_step, net=None):
                                          use_error_control=False), sim)
     for hold, value in holds:
         hold.SetVectorState(hold.GetMyMutableContextFromRoot(sim.get_mutable_context()), value)
-    sim.AdvanceTo(1.5)
+    if theta0:
+        s0 = layer_state(layer.readout, theta0)
+        ctx = layer.GetMyMutableContextFromRoot(sim.get_mutable_context())
+        if time_step:  # the state group (0) starts with the o-neurons, ψ and g
+            held = ctx.get_discrete_state(0).CopyToVector()
+            ctx.SetDiscreteState(0, np.concatenate([s0, held[s0.size:]]))
+        else:
+            ctx.SetContinuousState(s0)
+    sim.AdvanceTo(duration)
     return log.FindLog(sim.get_context()).data()
 
 
-def test_discrete_layer_reproduces_the_continuous_one():
+@pytest.mark.parametrize("gaits", [1, 2])
+def test_discrete_layer_reproduces_the_continuous_one(gaits):
     # The discrete layer takes, in one update, the Heun step the Simulator takes on the
     # continuous layer, and holds its inputs and targets as zero-order holds around the
     # continuous one would: same targets. The policy changes at t = 0: the first targets come
-    # from the held start policy, as a hold's output does.
-    continuous, discrete = _driven_layer(0.0), _driven_layer(1e-3)
+    # from the held start policy, as a hold's output does. Two gaits: the weights start at
+    # (0.8, 0.2) and swing about (0.5, 0.5), sampled every 10 ms (a held-input layout that
+    # misread the weights, or held them other than the policy, would show).
+    net, weights = (None, None) if gaits == 1 else (
+        _gaits(), ([0.8, 0.2], [0.5, 0.5], [0.4, -0.4]))
+    continuous, discrete = _driven_layer(0.0, net, weights), _driven_layer(1e-3, net, weights)
     assert continuous.shape == discrete.shape
     scale = np.abs(continuous).max(axis=1, keepdims=True) + 1e-12
     assert np.abs(discrete - continuous).max() / scale.max() < 1e-9
@@ -328,6 +386,8 @@ def test_the_warm_up_compiles_what_the_discrete_layer_runs():
     DiscreteCpgLayer(_set(), time_step=1e-3)
     compiled = len(step.signatures)
     _driven_layer(1e-3)
+    # Any number of gaits runs the same compiled kernels (the readouts have fixed ranks).
+    _driven_layer(1e-3, _gaits(), ([0.5, 0.5], [0.5, 0.5], [0.0, 0.0]), duration=0.05)
     assert len(step.signatures) == compiled
 
 
@@ -352,3 +412,123 @@ def test_silent_neurons_are_not_integrated_and_change_nothing(monkeypatch):
     everything = _driven_layer(1e-3, net)
     assert np.abs(pruned[:25] - everything[:25]).max() < 1e-5  # rad
     assert np.abs(pruned[25:] - everything[25:]).max() < 1e-3  # rad/s
+
+
+# --- several gaits on one rhythm ------------------------------------------------------------
+
+def test_merged_set_of_one_is_that_set():
+    # A one-gait layer must run today's set as it is (a renumbering or renaming would alter
+    # every walk); two sets keep set 0 in place and move set 1 behind it.
+    a, b = _gaits()
+    assert network.merged([a], [0.0]) is a
+    m = network.merged([a, b], [0.0, -0.4])
+    assert m.names == a.names + [f"1/{n}" for n in b.names]
+    assert m.frequency == a.frequency and m.oscillator == a.oscillator
+    first = len(a.networks)
+    assert m.couplings[:len(a.couplings)] == a.couplings
+    assert [(c.source, c.target) for c in m.couplings[len(a.couplings):-1]] == \
+        [(c.source + first, c.target + first) for c in b.couplings]
+    assert m.couplings[-1] == network.Coupling(0, first, -0.4, 1.0)
+    assert [u.amplitude for u in m.networks[first + 3].neurons] == \
+        [u.amplitude for u in b.networks[3].neurons]
+
+
+def test_gait_roots_align_their_load_balance():
+    # Every packaged gait's expected load balance must shift to the left foot at one phase of
+    # the shared rhythm (their roots are different motors). A sign slip in Δ_g would put the
+    # fast gait's 0.52 rad off.
+    sets = [load_network(g) for g in ("slow", "default", "fast")]
+    delta = layer_readout.gait_alignment(sets)
+    assert delta == pytest.approx([0.0, -0.031, -0.259], abs=2e-3)  # measured in the design
+    m = network.merged(sets, list(delta))
+    a = network.arrays(m)
+    theta = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+    load = [m.names.index(n) for n in (LOAD_NETWORK, f"1/{LOAD_NETWORK}", f"2/{LOAD_NETWORK}")]
+    outputs = np.array([network.network_output(network.locked_state(m, t)[:a.num_neurons],
+                                               a.amplitude, a, 1.0, a.offset,
+                                               m.oscillator.mu)[load] for t in theta])
+    fundamental = np.fft.rfft(outputs, axis=0)[1]
+    lag = np.angle(fundamental / fundamental[0])
+    assert np.abs(lag).max() < 1e-9
+
+
+def test_one_hot_weights_reproduce_the_single_set_layer():
+    # Weight 1 on one gait must play that gait as its own layer would (to rounding), under
+    # moving sensors for 2 s: inactive gaits leaking into the targets, the rhythm or the
+    # expected load, wrong per-gait indices, or the master's coupling dragging the gait would
+    # show. The default gait behind the slow master starts where its alignment puts it.
+    slow, default, fast = (load_network(g) for g in ("slow", "default", "fast"))
+    alone = _driven_layer(1e-3, default, duration=2.0)
+    lag = layer_readout.gait_alignment([slow, default])[1]
+    behind = _driven_layer(1e-3, default, theta0=-lag, duration=2.0)
+    u = np.array([0.0, 1.0, 0.0])
+    blended = _driven_layer(1e-3, [slow, default, fast], (u, u, np.zeros(3)), duration=2.0)
+    master = _driven_layer(1e-3, [default, fast], ([1.0, 0.0], [1.0, 0.0], [0.0, 0.0]),
+                           duration=2.0)
+    assert np.abs(np.diff(alone[:25], axis=1)).max() > 1e-3  # the targets move
+    assert np.abs(blended - behind).max() < 1e-9
+    assert np.abs(master - alone).max() < 1e-9
+
+
+def test_targets_and_rhythm_are_linear_in_the_weights():
+    # q is the weighted sum of the gaits' patterns with posture and feedback added once;
+    # the rhythm runs at fs Σ u_g ω_g, and entrains on the weighted expected load.
+    sets = _gaits()
+    layer = ContinuousCpgLayer(sets, feedback=True)
+    policy = Policy(frequency_scale=1.2, turn=0.5, knee_bend=0.1, torso_pitch=0.05,
+                    gyro_pitch_gain=0.2, gyro_roll_gain=0.3, phase_reset_gain=2.0)
+    K = layer.arrays.num_neurons
+
+    def at(u, feet=(0.0, 0.0)):
+        ctx = _context(layer, policy=policy, weights=u, feet=feet, gyro=(0.1, 0.2, 0.0))
+        ctx.SetContinuousState(_state(layer, psi=0.02, g=(0.1, -0.2), theta0=0.9))
+        s = ctx.get_continuous_state_vector().CopyToVector()
+        d = layer.EvalTimeDerivatives(ctx).CopyToVector()
+        rate = (s[0] * d[K] - s[K] * d[0]) / (s[0] ** 2 + s[K] ** 2)
+        return layer.desired_state_output.Eval(ctx)[:25], rate
+
+    (qa, _), (qb, _) = at([1.0, 0.0]), at([0.0, 1.0])
+    assert np.abs(qa - qb).max() > 0.03  # the gaits differ
+    for lam in (0.3, 0.7):
+        u = np.array([1 - lam, lam])
+        q, rate = at(u)
+        # Posture or gyro terms added per gait, or the patterns unweighted, break this.
+        np.testing.assert_allclose(q, (1 - lam) * qa + lam * qb, rtol=0, atol=1e-12)
+        assert rate == pytest.approx(policy.frequency_scale * (u @ [s.frequency for s in sets]),
+                                     rel=1e-9)
+    # Loaded feet: rate − fs Ω = k (c − ĉ) ĉ' with ĉ and ĉ' the weighted gaits'. Each gait's
+    # ĉ_g, ĉ'_g from its one-hot rates at two load balances c.
+    def correction(u, c):
+        free = at(u)[1]
+        return at(u, feet=(26.0 * (1 + c), 26.0 * (1 - c)))[1] - free
+
+    k, expected = policy.phase_reset_gain, []
+    for u in ([1.0, 0.0], [0.0, 1.0]):
+        lo, hi = correction(u, -0.5), correction(u, 0.5)
+        slope = (hi - lo) / 1.0  # k ĉ'
+        expected.append(((0.5 - hi / slope), slope / k))  # (ĉ_g, ĉ'_g)
+    (ca, da), (cb, db) = expected
+    u = np.array([0.4, 0.6])
+    c_hat, slope = u @ [ca, cb], u @ [da, db]
+    assert correction(u, 0.3) == pytest.approx(k * (0.3 - c_hat) * slope, rel=1e-9)
+    assert abs(ca - cb) > 0.05  # the gaits expect other loads at this phase
+
+
+def test_sets_with_other_oscillator_constants_are_refused():
+    a, b = _gaits()
+    b.oscillator = network.OscillatorConfig(gamma=9.0)
+    with pytest.raises(InputError, match="network set 1 has other oscillator constants"):
+        ContinuousCpgLayer([a, b])
+    with pytest.raises(InputError, match="non-empty list"):
+        MakeCpgLayer([])
+
+
+@pytest.mark.parametrize("weights", [[1.0], [0.5, 0.6], [1.2, -0.2], [np.nan, 1.0], 0.05])
+def test_bad_gait_weights_are_refused(weights):
+    # Weights the layer would silently play wrong: another count, not summing to 1, negative,
+    # NaN, or a yaw rate passed where SetStart now takes the weights.
+    layer = DiscreteCpgLayer(_gaits(), time_step=1e-3)
+    with pytest.raises(InputError, match="gait weights must be 2 numbers >= 0 summing to 1"):
+        layer.SetStart(layer.CreateDefaultContext(), Policy().vector(), weights)
+    with pytest.raises(InputError, match="gait weights must be 2"):
+        MakeCpgLayer(_gaits(), initial_weights=weights)

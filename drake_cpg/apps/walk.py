@@ -23,7 +23,7 @@ import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import SimulatorConfig
 from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.systems.primitives import Adder, ZeroOrderHold
+from pydrake.systems.primitives import Adder, ConstantVectorSource, ZeroOrderHold
 
 from drake_cpg.apps.walk_metrics import summarise_walk, vision_summary
 from drake_cpg.cpg.balance import BalanceConfig, BalanceReflexes
@@ -181,7 +181,7 @@ class WalkingDiagram:
         start = self.cpg.start_targets(policy)
         if self.holds is None:
             self.cpg.SetStart(self.cpg.GetMyMutableContextFromRoot(root_context), policy,
-                              yaw_rate)
+                              yaw_rate=yaw_rate)
         else:
             for hold, value in zip(self.holds, (start, policy, [yaw_rate]), strict=True):
                 hold.SetVectorState(hold.GetMyMutableContextFromRoot(root_context), value)
@@ -260,6 +260,9 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
                                                                  port.size()))
         builder.Connect(port, holds[name].get_input_port())
         builder.Connect(holds[name].get_output_port(), cpg_input)
+    # The layer's gaits blend by fixed weights (its initial ones: one gait alone).
+    weights = builder.AddNamedSystem("gait_weights", ConstantVectorSource(cpg.initial_weights))
+    builder.Connect(weights.get_output_port(), cpg.gait_weights_input)
     targets = cpg.desired_state_output
     if not scenario.cpg_discrete:
         holds["command_hold"] = builder.AddNamedSystem("command_hold", ZeroOrderHold(

@@ -100,11 +100,12 @@ def _fresh_contexts(ctx):
     return fresh
 
 
-def layer_cost_section(quick: bool) -> Section:
+def layer_cost_section(quick: bool, gaits: tuple[str, ...] = ("default",)) -> Section:
     """µs per call of the CPG layer's kernels and of its Drake entry points, in isolation
-    (warm caches: inside the walk every call costs about twice as much)."""
+    (warm caches: inside the walk every call costs about twice as much), for a layer of the
+    packaged `gaits` (their weights equal)."""
     from drake_cpg.cpg.layer_kernels import (
-        HELD_INPUTS,
+        held_inputs,
         layer_period_kernel,
         layer_rhs_kernel,
         layer_step_kernel,
@@ -113,30 +114,33 @@ def layer_cost_section(quick: bool) -> Section:
     from drake_cpg.cpg.layer_readout import held_state, layer_state
 
     number = 200 if quick else 2000
-    net = load_network()
-    discrete, continuous = DiscreteCpgLayer(net, time_step=1e-3), ContinuousCpgLayer(net)
+    nets = [load_network(g) for g in gaits]
+    weights = np.full(len(nets), 1.0 / len(nets))
+    discrete = DiscreteCpgLayer(nets, time_step=1e-3, initial_weights=weights)
+    continuous = ContinuousCpgLayer(nets, initial_weights=weights)
     r = discrete.readout
     s = layer_state(r, theta0=0.3, psi=0.01, g=(0.05, -0.02))
     policy, sensors = Policy(turn=0.4).vector(), np.array([0.1, -0.2, 0.05, 30.0, 22.0])
     ds, out = np.empty_like(s), np.empty(50)
-    args = (policy, sensors[:3], sensors[3:], 0.05, True, 1.0, r.net.frequency,
+    held = held_inputs(weights.size)
+    args = (policy, weights, sensors[:3], sensors[3:], 0.05, True, 1.0, r.frequency,
             r.oscillators, r.load)
     turn = layer_rhs_kernel.compiled(s, 2.0, *args, ds)
-    full = held_state(r, policy, 0.05)
+    full = held_state(r, policy, 0.05, weights)
     steps = round(discrete.sensor_period / discrete.time_step)
     kernels = {
         "right-hand side (layer_rhs_kernel)": lambda: layer_rhs_kernel.compiled(
             s, 2.0, *args, ds),
         "targets and their rates (layer_targets_kernel)": lambda: layer_targets_kernel.compiled(
-            s, ds, *turn, 2.0, policy, True, 1.0, r.targets, out),
+            s, ds, *turn, 2.0, policy, weights, True, 1.0, r.targets, out),
         "one discrete step: Heun + targets (layer_step_kernel)":
             lambda: layer_step_kernel.compiled(
-                full, 2.0, 1e-3, full[-HELD_INPUTS:], False, True, 1.0, r.net.frequency,
+                full, 2.0, 1e-3, full[-held:], False, True, 1.0, r.frequency,
                 r.oscillators, r.load, r.targets, np.empty_like(full), out),
         f"a sensor period: {steps} such steps (layer_period_kernel)":
             lambda: layer_period_kernel.compiled(
-                full, 2000, 1e-3, steps, full[-HELD_INPUTS:].copy(), True, 1.0,
-                r.net.frequency, r.oscillators, r.load, r.targets, np.empty_like(full),
+                full, 2000, 1e-3, steps, full[-held:].copy(), True, 1.0, r.frequency,
+                r.oscillators, r.load, r.targets, np.empty_like(full),
                 np.empty(steps * (len(out) + 2))),
     }
     rows = [[name, f"{_us(fn, number):.1f}"] for name, fn in kernels.items()]
@@ -144,7 +148,8 @@ def layer_cost_section(quick: bool) -> Section:
         ctx = layer.CreateDefaultContext()
         for port, value in ((layer.policy_input, policy), (layer.gyro_input, sensors[:3]),
                             (layer.foot_forces_input, sensors[3:]),
-                            (layer.yaw_rate_command_input, [0.05])):
+                            (layer.yaw_rate_command_input, [0.05]),
+                            (layer.gait_weights_input, weights)):
             port.FixValue(ctx, value)
         fresh = _fresh_contexts(ctx)
         if layer is discrete:
@@ -159,10 +164,12 @@ def layer_cost_section(quick: bool) -> Section:
                      "continuous layer: desired_state output through Drake":
                      lambda f=fresh: continuous.desired_state_output.Eval(f())}
         rows += [[name, f"{_us(fn, number):.1f}"] for name, fn in calls.items()]
+    what = ("The packaged CPG" if tuple(gaits) == ("default",) else
+            f"The packaged CPGs {' + '.join(gaits)} on one rhythm, equal weights,")
     return Section(
         title="CPG layer: cost per call", columns=["call", "µs"], rows=rows,
         figures={f"cpg_call_us_{i}": float(row[1]) for i, row in enumerate(rows)},
-        notes=(f"The packaged CPG ({r.arrays.num_neurons} integrated o-neurons), median of "
+        notes=(f"{what} ({r.arrays.num_neurons} integrated o-neurons), median of "
                "5 batches of calls in a warm loop. Its cost inside the walk is in the table "
                "above (µs per step)."),
     )
@@ -175,7 +182,8 @@ def free_running_targets(net, duration: float):
     cpg = builder.AddNamedSystem("cpg", ContinuousCpgLayer(net, feedback=False, onset_s=0.0))
     for port, value in ((cpg.policy_input, Policy().vector()), (cpg.gyro_input, np.zeros(3)),
                         (cpg.foot_forces_input, np.zeros(2)),
-                        (cpg.yaw_rate_command_input, [0.0])):
+                        (cpg.yaw_rate_command_input, [0.0]),
+                        (cpg.gait_weights_input, cpg.initial_weights)):
         builder.Connect(builder.AddSystem(ConstantVectorSource(value)).get_output_port(), port)
     log = LogVectorOutput(cpg.desired_state_output, builder, 0.005)
     diagram = builder.Build()

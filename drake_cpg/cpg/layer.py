@@ -1,5 +1,6 @@
-"""The CPG layer of the walking controller: a learned LCPGNN set driving all 25 motors from one
-shared rhythm, modulated by the MLR's policy vector, with gyro and foot-pressure feedback.
+"""The CPG layer of the walking controller: learned LCPGNN sets (one per basic gait) driving all
+25 motors from one shared rhythm, blended by the MLR's gait weights and modulated by its policy
+vector, with gyro and foot-pressure feedback.
 
 One network per motor (named as the motor; a motor that does not move in the taught gait has
 a network of zero amplitude), plus networks that are not motors:
@@ -37,6 +38,20 @@ ramp, heading-driven turn, filtered gyro), so the LLJ's D term does not brake th
 The last line is gradient descent of the rhythm's phase on ½(c − ĉ(θ))²: the rhythm is pulled
 towards the phase at which the expected foot loading matches the measured one (entrainment by
 contact, in the spirit of phase resetting). It is off while neither foot carries weight.
+
+Gaits. The layer runs G sets (`network_sets`, slow → fast) merged on one rhythm
+(network.merged): set 0 is the master, and gait g's root follows the master's root Δ_g later
+(layer_readout.gait_alignment: every gait's expected load balance has its fundamental at one
+phase). The input u (`gait_weights`, u_g >= 0, Σ u_g = 1) blends them; with Q_gm, T_gm, ĉ_g,
+ω_g gait g's patterns, expected load and learned basic frequency:
+
+    ω₀ = frequency_scale · Σ_g u_g ω_g           (every gait's neurons at R_i ω₀)
+    ĉ = Σ_g u_g ĉ_g,   ∂ĉ/∂θ = Σ_g u_g ∂ĉ_g/∂θ   (entrainment as above)
+    q_m = Σ_g u_g [Q_gm(s_m ρ) + turn⁺ ρ T_gm(θ) + turn⁻ ρ σ_m T_gm'(θ + π)]
+          + posture_m + feedback_m               (once, not per gait)
+
+and q̇ is the same sum of the gaits' rates (u is held between samples: no u̇ term). With one
+gait, u = [1]: the layer of that set alone, to the last bit.
 """
 
 
@@ -49,7 +64,7 @@ from pydrake.systems.framework import BasicVector_, LeafSystem_, ValueProducer
 from pydrake.systems.scalar_conversion import TemplateSystem
 
 from drake_cpg.cpg import network
-from drake_cpg.cpg.layer_kernels import HELD_INPUTS, layer_period_kernel
+from drake_cpg.cpg.layer_kernels import held_inputs, layer_period_kernel
 from drake_cpg.cpg.layer_readout import (
     held_state,
     layer_readout,
@@ -63,31 +78,60 @@ from drake_cpg.errors import InputError
 from drake_cpg.nao.joints import MOTORS
 
 
-class _Layer:
-    """What the continuous and the discrete layer share: the network set's readout, the four
-    input ports, the start targets."""
+def gait_sets(network_sets) -> list[network.LcpgnnSet]:
+    """The layer's gaits: a list of validated network sets (one set is [set])."""
+    sets = [network_sets] if isinstance(network_sets, network.LcpgnnSet) else list(network_sets)
+    if not sets or not all(isinstance(s, network.LcpgnnSet) for s in sets):
+        raise InputError("the CPG layer needs one network set or a non-empty list of them")
+    return [network.validate(s) for s in sets]
 
-    def _declare_layer(self, network_set: network.LcpgnnSet, feedback: bool, onset_s: float):
-        self.network_set = network.validate(network_set)
+
+def check_gait_weights(weights, gaits: int) -> np.ndarray:
+    """`weights` as gait weights of a layer of `gaits` gaits: `gaits` finite numbers >= 0
+    summing to 1."""
+    u = np.asarray(weights, dtype=float)
+    if u.shape != (gaits,) or not np.all(np.isfinite(u)) or np.any(u < 0) or \
+            abs(u.sum() - 1.0) > 1e-9:
+        raise InputError(f"gait weights must be {gaits} numbers >= 0 summing to 1 (one per "
+                         f"gait), got {np.asarray(weights).tolist()!r}")
+    return u
+
+
+class _Layer:
+    """What the continuous and the discrete layer share: the gaits' readout, the five input
+    ports, the start targets."""
+
+    def _declare_layer(self, network_sets, feedback: bool, onset_s: float, initial_weights):
+        self.network_sets = gait_sets(network_sets)
         self.feedback = bool(feedback)
         self.onset_s = float(onset_s)
         if not (math.isfinite(self.onset_s) and self.onset_s >= 0):
             raise InputError(f"onset must be >= 0 s, got {onset_s!r}")
-        self.readout = layer_readout(network_set)
+        self.gaits = len(self.network_sets)
+        self.initial_weights = check_gait_weights(
+            np.eye(self.gaits)[0] if initial_weights is None else initial_weights, self.gaits)
+        self.readout = layer_readout(self.network_sets)
         self.arrays = self.readout.arrays
         self._K = self.arrays.num_neurons
         self.policy_input = self.DeclareVectorInputPort("policy", len(NAMES))
         self.gyro_input = self.DeclareVectorInputPort("gyro", 3)
         self.foot_forces_input = self.DeclareVectorInputPort("foot_forces", 2)
         self.yaw_rate_command_input = self.DeclareVectorInputPort("yaw_rate_command", 1)
+        self.gait_weights_input = self.DeclareVectorInputPort("gait_weights", self.gaits)
 
-    def start_targets(self, policy) -> np.ndarray:
-        """The desired motor state (50) the layer commands at t = 0 under `policy`: its
-        offsets and posture, before the onset, with the sensors still silent."""
+    def _weights(self, weights) -> np.ndarray:
+        return self.initial_weights if weights is None else check_gait_weights(weights,
+                                                                               self.gaits)
+
+    def start_targets(self, policy, weights=None) -> np.ndarray:
+        """The desired motor state (50) the layer commands at t = 0 under `policy` and gait
+        `weights` (default initial_weights): its offsets and posture, before the onset, with
+        the sensors still silent."""
+        weights = self._weights(weights)
         s0 = layer_state(self.readout)
-        rates = layer_rhs(self.readout, s0, 0.0, policy, np.zeros(3), np.zeros(2), 0.0,
-                          self.feedback, self.onset_s)
-        return layer_targets(self.readout, s0, *rates, 0.0, policy, self.feedback,
+        rates = layer_rhs(self.readout, s0, 0.0, policy, weights, np.zeros(3), np.zeros(2),
+                          0.0, self.feedback, self.onset_s)
+        return layer_targets(self.readout, s0, *rates, 0.0, policy, weights, self.feedback,
                              self.onset_s)
 
 
@@ -96,11 +140,15 @@ _PORTS = """
         Input  gyro (3, rad/s): torso angular velocity (IMU gyro frame).
         Input  foot_forces (2, N): total normal force on the left and right sole.
         Input  yaw_rate_command (1, rad/s): the yaw rate the path asks for (curvature × speed).
+        Input  gait_weights (G, 1): each gait's share u_g >= 0, Σ u_g = 1, in network_sets
+               order (not checked: the MLR makes them).
         Output desired_state (50): motor targets (rad) then their exact rates (rad/s), MOTORS
                order.
-        Output rhythm_phase (1, rad): phase of the rhythm (network 0's first neuron).
-        State  s = [x (K), y (K), ψ (rad), g (2, rad/s)]: the o-neurons, the integrated
-               heading error, the low-passed torso roll and pitch rates (gyro x, y)."""
+        Output rhythm_phase (1, rad): phase of the rhythm (the master gait's network 0's
+               first neuron).
+        State  s = [x (K), y (K), ψ (rad), g (2, rad/s)]: the o-neurons (every gait's), the
+               integrated heading error, the low-passed torso roll and pitch rates (gyro x,
+               y)."""
 
 
 @TemplateSystem.define("ContinuousCpgLayer_", T_list=(float, AutoDiffXd))
@@ -117,10 +165,10 @@ def ContinuousCpgLayer_(T):
         plant step).
         """
 
-        def _construct(self, network_set: network.LcpgnnSet, feedback: bool = True,
-                       onset_s: float = 1.0, converter=None):
+        def _construct(self, network_sets, feedback: bool = True, onset_s: float = 1.0,
+                       initial_weights=None, converter=None):
             LeafSystem_[T].__init__(self, converter)
-            self._declare_layer(network_set, feedback, onset_s)
+            self._declare_layer(network_sets, feedback, onset_s, initial_weights)
             self.DeclareContinuousState(BasicVector_[T](layer_state(self.readout)))
             depends = {self.all_input_ports_ticket(), self.all_state_ticket(),
                        self.time_ticket()}
@@ -134,8 +182,8 @@ def ContinuousCpgLayer_(T):
                 "rhythm_phase", 1, self.CalcPhase, {self.all_state_ticket()})
 
         def _construct_copy(self, other, converter=None):
-            Impl._construct(self, other.network_set, other.feedback, other.onset_s,
-                            converter=converter)
+            Impl._construct(self, other.network_sets, other.feedback, other.onset_s,
+                            other.initial_weights, converter=converter)
 
         def _state(self, context):
             """[x, y, ψ, g]."""
@@ -144,8 +192,8 @@ def ContinuousCpgLayer_(T):
         def _calc_rates(self, context, value):
             value.set_value(layer_rhs(
                 self.readout, self._state(context), _value(context.get_time()),
-                self.policy_input.Eval(context), self.gyro_input.Eval(context),
-                self.foot_forces_input.Eval(context),
+                self.policy_input.Eval(context), self.gait_weights_input.Eval(context),
+                self.gyro_input.Eval(context), self.foot_forces_input.Eval(context),
                 self.yaw_rate_command_input.Eval(context)[0], self.feedback, self.onset_s))
 
         def DoCalcTimeDerivatives(self, context, derivatives):
@@ -154,8 +202,8 @@ def ContinuousCpgLayer_(T):
         def CalcDesiredState(self, context, output):
             output.SetFromVector(layer_targets(
                 self.readout, self._state(context), *self._rates_cache.Eval(context),
-                _value(context.get_time()), self.policy_input.Eval(context), self.feedback,
-                self.onset_s))
+                _value(context.get_time()), self.policy_input.Eval(context),
+                self.gait_weights_input.Eval(context), self.feedback, self.onset_s))
 
         def CalcPhase(self, context, output):
             xy = self._state(context)[[0, self._K]]
@@ -174,7 +222,7 @@ def DiscreteCpgLayer_(T):
 
         s is discrete state advanced once per time_step h by one step of second-order
         Runge–Kutta (Heun), the step the Simulator's runge_kutta2 takes at max_step_size h;
-        all four inputs are sampled every sensor_period (a multiple of h: NAO's 100 Hz motion
+        all five inputs are sampled every sensor_period (a multiple of h: NAO's 100 Hz motion
         cycle) and held, at the end of that state. The inputs being held between samples,
         the layer's course over a sensor period is known at its sample: one update there takes
         all its steps (one compiled call), keeping the targets computed at each step's start,
@@ -184,8 +232,8 @@ def DiscreteCpgLayer_(T):
         step, instead of one call per integrator stage and per output (docs/walking.md).
         """
 
-        def _construct(self, network_set: network.LcpgnnSet, feedback: bool = True,
-                       onset_s: float = 1.0, time_step: float = 1e-3, initial_policy=None,
+        def _construct(self, network_sets, feedback: bool = True, onset_s: float = 1.0,
+                       time_step: float = 1e-3, initial_policy=None, initial_weights=None,
                        sensor_period: float = 0.01, converter=None):
             LeafSystem_[T].__init__(self, converter)
             self.time_step = float(time_step)
@@ -200,7 +248,7 @@ def DiscreteCpgLayer_(T):
             self._sensor_steps = round(ratio)
             self.initial_policy = (np.asarray(initial_policy, dtype=float)
                                    if initial_policy is not None else None)
-            self._declare_layer(network_set, feedback, onset_s)
+            self._declare_layer(network_sets, feedback, onset_s, initial_weights)
             # The float instance calls the compiled kernel directly.
             self._period_kernel = (layer_period_kernel.compiled if T is float
                                    else layer_period_kernel.python)
@@ -210,10 +258,10 @@ def DiscreteCpgLayer_(T):
                        else Policy().vector())
             # s after the latest sensor period, and that period (layer_period_kernel).
             self._state_index = self.DeclareDiscreteState(BasicVector_[T](
-                held_state(self.readout, policy0, 0.0)))
+                held_state(self.readout, policy0, 0.0, self.initial_weights)))
             self._period_index = self.DeclareDiscreteState(BasicVector_[T](
-                self._start_period(policy0)))
-            self._static = (self.readout.net.frequency, self.readout.oscillators,
+                self._start_period(policy0, self.initial_weights)))
+            self._static = (self.readout.frequency, self.readout.oscillators,
                             self.readout.load, self.readout.targets)
             self.DeclarePeriodicDiscreteUpdateEvent(self.sensor_period, 0.0, self._step)
             depends = {self.time_ticket(), self.discrete_state_ticket(self._period_index)}
@@ -223,23 +271,24 @@ def DiscreteCpgLayer_(T):
                 "rhythm_phase", 1, self.CalcPhase, depends)
 
         def _construct_copy(self, other, converter=None):
-            Impl._construct(self, other.network_set, other.feedback, other.onset_s,
-                            other.time_step, other.initial_policy, other.sensor_period,
-                            converter=converter)
+            Impl._construct(self, other.network_sets, other.feedback, other.onset_s,
+                            other.time_step, other.initial_policy, other.initial_weights,
+                            other.sensor_period, converter=converter)
 
-        def SetStart(self, context, policy, yaw_rate: float) -> None:
-            """Starts a context under another policy and yaw-rate command than
-            initial_policy: its held inputs and its targets at t = 0."""
-            policy = np.asarray(policy, dtype=float)
+        def SetStart(self, context, policy, weights=None, yaw_rate: float = 0.0) -> None:
+            """Starts a context under another policy, gait weights (default initial_weights)
+            and yaw-rate command than initial_policy: its held inputs and its targets at
+            t = 0."""
+            policy, weights = np.asarray(policy, dtype=float), self._weights(weights)
             context.SetDiscreteState(self._state_index,
-                                     held_state(self.readout, policy, yaw_rate))
-            context.SetDiscreteState(self._period_index, self._start_period(policy))
+                                     held_state(self.readout, policy, yaw_rate, weights))
+            context.SetDiscreteState(self._period_index, self._start_period(policy, weights))
 
-        def _start_period(self, policy) -> np.ndarray:
+        def _start_period(self, policy, weights) -> np.ndarray:
             """The period before t = 0, every row the start targets and the start state's
             rhythm neuron."""
             s0 = layer_state(self.readout)
-            row = np.concatenate([self.start_targets(policy), s0[[0, self._K]]])
+            row = np.concatenate([self.start_targets(policy, weights), s0[[0, self._K]]])
             return np.tile(row, self._sensor_steps)
 
         def _row(self, context) -> np.ndarray:
@@ -259,7 +308,8 @@ def DiscreteCpgLayer_(T):
             # of the context's memory: no copies.
             fresh = np.concatenate([
                 self.gyro_input.Eval(context), self.foot_forces_input.Eval(context),
-                self.policy_input.Eval(context), self.yaw_rate_command_input.Eval(context)])
+                self.policy_input.Eval(context), self.yaw_rate_command_input.Eval(context),
+                self.gait_weights_input.Eval(context)])
             self._period_kernel(
                 context.get_discrete_state(self._state_index).get_value(),
                 round(_value(context.get_time()) / self.time_step), self.time_step,
@@ -278,33 +328,36 @@ ContinuousCpgLayer = ContinuousCpgLayer_[None]
 DiscreteCpgLayer = DiscreteCpgLayer_[None]
 
 
-def MakeCpgLayer(network_set: network.LcpgnnSet, feedback: bool = True, onset_s: float = 1.0,
-                 time_step: float = 0.0, initial_policy=None, sensor_period: float = 0.01):
-    """The CPG layer for a plant of `time_step` s: ContinuousCpgLayer at 0, else
-    DiscreteCpgLayer stepping with the plant (sampling its inputs every `sensor_period` s and
-    starting from `initial_policy`), as drake_cpg.llj.pid.JointPid picks Drake's Integrator
-    or DiscreteTimeIntegrator."""
+def MakeCpgLayer(network_sets, feedback: bool = True, onset_s: float = 1.0,
+                 time_step: float = 0.0, initial_policy=None, initial_weights=None,
+                 sensor_period: float = 0.01):
+    """The CPG layer of the gaits `network_sets` (slow → fast, set 0 the master; one set is
+    [set]) for a plant of `time_step` s: ContinuousCpgLayer at 0, else DiscreteCpgLayer
+    stepping with the plant (sampling its inputs every `sensor_period` s and starting from
+    `initial_policy` and `initial_weights`, default gait 0 alone), as drake_cpg.llj.pid.JointPid
+    picks Drake's Integrator or DiscreteTimeIntegrator."""
     step = float(time_step)
     if not (math.isfinite(step) and step >= 0):
         raise InputError(f"CPG time step must be >= 0 s, got {time_step!r}")
     if step == 0:
-        return ContinuousCpgLayer(network_set, feedback, onset_s)
-    return DiscreteCpgLayer(network_set, feedback, onset_s, step, initial_policy,
-                            sensor_period)
+        return ContinuousCpgLayer(network_sets, feedback, onset_s, initial_weights)
+    return DiscreteCpgLayer(network_sets, feedback, onset_s, step, initial_policy,
+                            initial_weights, sensor_period)
 
 
 def _warm_up(r, steps: int) -> None:
     """Compiles (or loads from numba's cache) the kernels for the argument types a simulation
     passes (the discrete layer's `steps` per sensor period), so that the first steps of a run
     do not pay for it: ~1 s once per process."""
-    policy = Policy().vector()
+    policy, weights = Policy().vector(), np.eye(r.frequency.size)[0]
     s = layer_state(r)
-    ds, turn, dturn = layer_rhs(r, s, 0.0, policy, np.zeros(3), np.zeros(2), 0.0, True, 1.0)
-    layer_targets(r, s, ds, turn, dturn, 0.0, policy, True, 1.0)
-    full = held_state(r, policy, 0.0)
+    ds, turn, dturn = layer_rhs(r, s, 0.0, policy, weights, np.zeros(3), np.zeros(2), 0.0,
+                                True, 1.0)
+    layer_targets(r, s, ds, turn, dturn, 0.0, policy, weights, True, 1.0)
+    full = held_state(r, policy, 0.0, weights)
     full.setflags(write=False)  # the discrete layer reads its state through read-only views
-    fresh = full[-HELD_INPUTS:].copy()  # and its inputs from a writable array
-    layer_period_kernel.compiled(full, 0, 1e-3, steps, fresh, True, 1.0, r.net.frequency,
+    fresh = full[-held_inputs(weights.size):].copy()  # and its inputs from a writable array
+    layer_period_kernel.compiled(full, 0, 1e-3, steps, fresh, True, 1.0, r.frequency,
                                  r.oscillators, r.load, r.targets, np.empty_like(full),
                                  np.empty(steps * (2 * len(MOTORS) + 2)))
 

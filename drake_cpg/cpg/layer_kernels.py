@@ -26,32 +26,43 @@ LATERAL_SWAY, ARM_SWING = INDEX["lateral_sway"], INDEX["arm_swing"]
 TORSO_PITCH, KNEE_BEND = INDEX["torso_pitch"], INDEX["knee_bend"]
 GYRO_PITCH_GAIN, GYRO_ROLL_GAIN = INDEX["gyro_pitch_gain"], INDEX["gyro_roll_gain"]
 HEADING_GAIN, PHASE_RESET_GAIN = INDEX["heading_gain"], INDEX["phase_reset_gain"]
-# The inputs the discrete layer samples and holds, at the end of its state:
-# gyro (3), foot forces (2), policy (11), yaw-rate command (1).
-HELD_INPUTS = 3 + 2 + len(NAMES) + 1
+# The inputs the discrete layer samples and holds, at the end of its state: gyro (3), foot
+# forces (2), policy (11), yaw-rate command (1), gait weights (G); where each starts.
+HELD_POLICY = 3 + 2
+HELD_YAW_RATE = HELD_POLICY + len(NAMES)
+HELD_WEIGHTS = HELD_YAW_RATE + 1
+
+
+@numba.njit(cache=True)
+def held_inputs(gaits):
+    """How many inputs the discrete layer holds for a layer of `gaits` gaits."""
+    return HELD_WEIGHTS + gaits
 
 
 class LoadReadout(NamedTuple):
-    """The expected load balance ĉ = offset + Σ_k weight_k x_{index_k} and its slope along the
-    cycle −Σ_k weight_ratio_k y_{index_k} (weight_ratio = weight · R)."""
+    """Gait g's expected load balance ĉ_g = offset_g + Σ_k weight_k x_{index_k} and its slope
+    along the cycle −Σ_k weight_ratio_k y_{index_k} (weight_ratio = weight · R), k over
+    start[g]..start[g + 1]."""
 
     index: np.ndarray  # (L,) int64, neurons (among the integrated ones)
     weight: np.ndarray  # (L,)
     weight_ratio: np.ndarray  # (L,)
-    offset: float
+    start: np.ndarray  # (G + 1,) int64, each gait's entries
+    offset: np.ndarray  # (G,)
 
 
 class Targets(NamedTuple):
-    """The motor targets' readout: 75 rows [motor waves; left turn; right turn] as sparse rows
-    (wave = Σ weight · x over k in start[row]..start[row + 1]), then per motor (25) its
-    offsets and policy scale class, and the posture joints (left, right motor indices)."""
+    """The motor targets' readout: per gait g, 75 rows [motor waves; left turn; right turn] as
+    sparse rows (wave = Σ weight · x over k in start[g, row]..start[g, row + 1]) and per motor
+    (25) its offsets; then, shared, each motor's policy scale class and the posture joints
+    (left, right motor indices)."""
 
-    start: np.ndarray  # (76,) int64, row starts into index and weight
+    start: np.ndarray  # (G, 76) int64, row starts into index and weight
     index: np.ndarray  # int64, neuron of each entry
     weight: np.ndarray
-    offset: np.ndarray  # (25,) rad, the motor's network offset
-    left_offset: np.ndarray  # (25,) rad, of its turn pattern (0: none)
-    right_offset: np.ndarray  # (25,) rad, of its mirror motor's pattern, signed (0: none)
+    offset: np.ndarray  # (G, 25) rad, the motor's network offset
+    left_offset: np.ndarray  # (G, 25) rad, of its turn pattern (0: none)
+    right_offset: np.ndarray  # (G, 25) rad, of its mirror motor's pattern, signed (0: none)
     scale_class: np.ndarray  # (25,) int64: 0 none, 1 step, 2 sway, 3 arms
     hip_pitch: np.ndarray  # (2,) int64
     knee: np.ndarray  # (2,) int64
@@ -69,20 +80,31 @@ def onset_ramp(t, onset_s):
 
 
 @kernel
-def layer_rhs_kernel(s, t, policy, gyro, feet, yaw_cmd, feedback, onset_s, frequency,
-                     oscillators, load, ds):
-    """Writes ṡ, s = [x, y, ψ, g], into ds; returns the turn after heading feedback and its
-    clip, and the turn's rate (module docstring)."""
+def layer_rhs_kernel(s, t, policy, weights, gyro, feet, yaw_cmd, feedback, onset_s,
+                     frequency, oscillators, load, ds):
+    """Writes ṡ, s = [x, y, ψ, g], into ds under gait weights `weights` (frequency: each
+    gait's ω_g); returns the turn after heading feedback and its clip, and the turn's rate
+    (module docstring)."""
     K = (s.shape[0] - 3) // 2
     ramp = onset_ramp(t, onset_s)[0]
-    # Rhythm frequency, with foot-loading entrainment, clipped to ±ω₀/2.
-    omega = frequency * policy[FREQUENCY_SCALE]
+    # Rhythm frequency (the gaits' blended), with foot-loading entrainment, clipped to ±ω₀/2.
+    blended = weights[0] * frequency[0]
+    for g in range(1, frequency.shape[0]):
+        blended = blended + weights[g] * frequency[g]
+    omega = blended * policy[FREQUENCY_SCALE]
     total = feet[0] + feet[1]
     if feedback and total >= MIN_LOAD_N:
-        expected, slope = load.offset, 0.0 * omega
-        for k in range(load.index.shape[0]):
-            expected = expected + ramp * load.weight[k] * s[load.index[k]]
-            slope = slope - ramp * load.weight_ratio[k] * s[K + load.index[k]]
+        expected, slope = 0.0 * omega, 0.0 * omega
+        for g in range(frequency.shape[0]):
+            expected_g, slope_g = load.offset[g], 0.0 * omega
+            for k in range(load.start[g], load.start[g + 1]):
+                expected_g = expected_g + ramp * load.weight[k] * s[load.index[k]]
+                slope_g = slope_g - ramp * load.weight_ratio[k] * s[K + load.index[k]]
+            if g == 0:
+                expected, slope = weights[0] * expected_g, weights[0] * slope_g
+            else:
+                expected = expected + weights[g] * expected_g
+                slope = slope + weights[g] * slope_g
         correction = policy[PHASE_RESET_GAIN] * ((feet[0] - feet[1]) / total - expected) \
             * slope
         if correction > 0.5 * omega:
@@ -112,17 +134,18 @@ def layer_rhs_kernel(s, t, policy, gyro, feet, yaw_cmd, feedback, onset_s, frequ
 
 
 @kernel
-def layer_targets_kernel(s, ds, turn, dturn, t, policy, feedback, onset_s, targets, out):
+def layer_targets_kernel(s, ds, turn, dturn, t, policy, weights, feedback, onset_s, targets,
+                         out):
     """Writes the motor targets q (25, rad) and their rates q̇ (25, rad/s) into out, at the
-    state s whose rate is ds and turn (turn, dturn): q̇ is the exact time derivative of q
-    along the trajectory (the oscillators', the onset ramp's, the heading-driven turn's, the
-    filtered gyro's; inputs held between samples)."""
+    state s whose rate is ds and turn (turn, dturn), the gaits' patterns blended by `weights`:
+    q̇ is the exact time derivative of q along the trajectory (the oscillators', the onset
+    ramp's, the heading-driven turn's, the filtered gyro's; inputs held between samples)."""
     K = (s.shape[0] - 3) // 2
     start, index, weight, offset = targets.start, targets.index, targets.weight, targets.offset
     hip_pitch, knee, ankle_pitch, ankle_roll = (targets.hip_pitch, targets.knee,
                                                 targets.ankle_pitch, targets.ankle_roll)
     ramp, dramp = onset_ramp(t, onset_s)
-    n = offset.shape[0]
+    gaits, n = offset.shape[0], offset.shape[1]
     # (amount, rate) of the taught pattern and of its mirror.
     zero = 0.0 * turn
     left, dleft, right, dright = zero, zero, zero, zero
@@ -131,23 +154,28 @@ def layer_targets_kernel(s, ds, turn, dturn, t, policy, feedback, onset_s, targe
     elif turn < 0:
         right, dright = -turn, -dturn
     scales = (1.0 + zero, policy[STEP_AMPLITUDE], policy[LATERAL_SWAY], policy[ARM_SWING])
+    wave = np.empty_like(s[:6])  # value and rate of the motor, left and right rows
     for m in range(n):
-        wave = np.empty_like(s[:6])  # value and rate of the motor, left and right rows
-        for row in range(3):
-            v, dv = zero, zero
-            r = row * n + m
-            for k in range(start[r], start[r + 1]):
-                v = v + weight[k] * s[index[k]]
-                dv = dv + weight[k] * ds[index[k]]
-            wave[2 * row], wave[2 * row + 1] = v, dv
         scale = scales[targets.scale_class[m]]
-        pattern_l = targets.left_offset[m] + wave[2]
-        pattern_r = targets.right_offset[m] + wave[4]
-        out[m] = (offset[m] + scale * ramp * wave[0] + left * ramp * pattern_l
-                  + right * ramp * pattern_r)
-        out[n + m] = (scale * (dramp * wave[0] + ramp * wave[1])
-                      + (dleft * ramp + left * dramp) * pattern_l + left * ramp * wave[3]
-                      + (dright * ramp + right * dramp) * pattern_r + right * ramp * wave[5])
+        for g in range(gaits):
+            for row in range(3):
+                v, dv = zero, zero
+                r = row * n + m
+                for k in range(start[g, r], start[g, r + 1]):
+                    v = v + weight[k] * s[index[k]]
+                    dv = dv + weight[k] * ds[index[k]]
+                wave[2 * row], wave[2 * row + 1] = v, dv
+            pattern_l = targets.left_offset[g, m] + wave[2]
+            pattern_r = targets.right_offset[g, m] + wave[4]
+            q = (offset[g, m] + scale * ramp * wave[0] + left * ramp * pattern_l
+                 + right * ramp * pattern_r)
+            dq = (scale * (dramp * wave[0] + ramp * wave[1])
+                  + (dleft * ramp + left * dramp) * pattern_l + left * ramp * wave[3]
+                  + (dright * ramp + right * dramp) * pattern_r + right * ramp * wave[5])
+            if g == 0:
+                out[m], out[n + m] = weights[0] * q, weights[0] * dq
+            else:
+                out[m], out[n + m] = out[m] + weights[g] * q, out[n + m] + weights[g] * dq
     bend = policy[KNEE_BEND]
     for side in range(2):
         out[hip_pitch[side]] = out[hip_pitch[side]] + policy[TORSO_PITCH] - 0.5 * bend
@@ -167,35 +195,40 @@ def layer_targets_kernel(s, ds, turn, dturn, t, policy, feedback, onset_s, targe
 @kernel
 def layer_step_kernel(s, t, h, fresh, sampled, feedback, onset_s, frequency, oscillators,
                       load, targets, s_next, out):
-    """One step of the discrete layer (DiscreteCpgLayer, time_step h). s = [x, y, ψ, g, held inputs
-    (HELD_INPUTS)]. `sampled`: the inputs were sampled at t (`fresh`, same layout), and held
-    from now on. Heun's step of the layer from s at t, the inputs held over it, into s_next;
-    the targets at the step's start into out, from the inputs held before it (a hold sampling
-    at the same instant as the target hold outputs its previous sample then)."""
-    n = s.shape[0] - HELD_INPUTS
+    """One step of the discrete layer (DiscreteCpgLayer, time_step h). s = [x, y, ψ, g, held
+    inputs (held_inputs(G))]. `sampled`: the inputs were sampled at t (`fresh`, same layout),
+    and held from now on. Heun's step of the layer from s at t, the inputs held over it, into
+    s_next; the targets at the step's start into out, from the inputs held before it (a hold
+    sampling at the same instant as the target hold outputs its previous sample then)."""
+    held_n = held_inputs(frequency.shape[0])
+    n = s.shape[0] - held_n
     core, held = s[:n], s[n:]
     inputs = fresh if sampled else held
-    gyro, feet, policy, yaw_cmd = inputs[:3], inputs[3:5], inputs[5:-1], inputs[-1]
+    gyro, feet, yaw_cmd = inputs[:3], inputs[3:HELD_POLICY], inputs[HELD_YAW_RATE]
+    policy, weights = inputs[HELD_POLICY:HELD_YAW_RATE], inputs[HELD_WEIGHTS:]
     k1 = np.empty_like(core)
-    turn, dturn = layer_rhs_kernel(core, t, policy, gyro, feet, yaw_cmd, feedback, onset_s,
-                                   frequency, oscillators, load, k1)
+    turn, dturn = layer_rhs_kernel(core, t, policy, weights, gyro, feet, yaw_cmd, feedback,
+                                   onset_s, frequency, oscillators, load, k1)
     if sampled:
         before = np.empty_like(core)
-        turn, dturn = layer_rhs_kernel(core, t, held[5:-1], held[:3], held[3:5], held[-1],
-                                       feedback, onset_s, frequency, oscillators, load, before)
-        layer_targets_kernel(core, before, turn, dturn, t, held[5:-1], feedback, onset_s,
-                             targets, out)
+        held_policy, held_weights = held[HELD_POLICY:HELD_YAW_RATE], held[HELD_WEIGHTS:]
+        turn, dturn = layer_rhs_kernel(core, t, held_policy, held_weights, held[:3],
+                                       held[3:HELD_POLICY], held[HELD_YAW_RATE], feedback,
+                                       onset_s, frequency, oscillators, load, before)
+        layer_targets_kernel(core, before, turn, dturn, t, held_policy, held_weights, feedback,
+                             onset_s, targets, out)
     else:
-        layer_targets_kernel(core, k1, turn, dturn, t, policy, feedback, onset_s, targets, out)
+        layer_targets_kernel(core, k1, turn, dturn, t, policy, weights, feedback, onset_s,
+                             targets, out)
     mid = np.empty_like(core)
     for i in range(n):
         mid[i] = core[i] + h * k1[i]
     k2 = np.empty_like(core)
-    layer_rhs_kernel(mid, t + h, policy, gyro, feet, yaw_cmd, feedback, onset_s, frequency,
-                     oscillators, load, k2)
+    layer_rhs_kernel(mid, t + h, policy, weights, gyro, feet, yaw_cmd, feedback, onset_s,
+                     frequency, oscillators, load, k2)
     for i in range(n):
         s_next[i] = core[i] + 0.5 * h * (k1[i] + k2[i])
-    for i in range(HELD_INPUTS):
+    for i in range(held_n):
         s_next[n + i] = inputs[i]
 
 
@@ -204,9 +237,9 @@ def layer_period_kernel(s, k0, h, steps, fresh, feedback, onset_s, frequency, os
                         load, targets, s_next, period):
     """`steps` steps of layer_step_kernel from s at plant step k0 (time k0·h), the inputs
     sampled at the first (`fresh`) and held over the others: the discrete layer over one
-    sensor period (DiscreteCpgLayer). Into s_next the state after them; into period a row per step:
-    the targets at its start (2·25), the rhythm neuron's (x, y) after it."""
-    K = (s.shape[0] - HELD_INPUTS - 3) // 2
+    sensor period (DiscreteCpgLayer). Into s_next the state after them; into period a row per
+    step: the targets at its start (2·25), the rhythm neuron's (x, y) after it."""
+    K = (s.shape[0] - held_inputs(frequency.shape[0]) - 3) // 2
     width = period.shape[0] // steps
     a, b = np.empty_like(s), np.empty_like(s)
     for i in range(s.shape[0]):

@@ -1,12 +1,15 @@
-"""What the CPG layer reads from a network set (drake_cpg.cpg.layer, equations in its
+"""What the CPG layer reads from its gaits' network sets (drake_cpg.cpg.layer, equations in its
 docstring): which network drives which motor, its turn patterns and its mirror's, the expected
 load balance; the index arrays and named tuples its kernels take (drake_cpg.cpg.layer_kernels),
 and the kernels as functions of them.
 
 Networks of a walking set: one per motor (named as the motor), `turn:<motor>` for a motor's
 turn pattern (at least `turn:LHipYawPitch`, each with its mirror motor's), and `load_balance`.
+Several sets (basic gaits) run merged on one rhythm (network.merged), each gait's root lagging
+the master's (set 0's) by `gait_alignment`; their readouts are stacked, gait-major.
 """
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -91,42 +94,96 @@ def layer_structure(net: network.LcpgnnSet) -> LayerStructure:
 
 @dataclass
 class LayerReadout:
-    """Everything fixed about a network set as the walking layer, as the kernels take it
-    (built once per system)."""
+    """Everything fixed about the gaits' network sets as the walking layer, as the kernels take
+    it (built once per system). Gait g's targets and expected load are row block g."""
 
-    net: network.LcpgnnSet
+    sets: list[network.LcpgnnSet]  # the gaits, in the order of the layer's gait weights
+    net: network.LcpgnnSet  # the sets merged on set 0's rhythm (network.merged)
     arrays: network.NetworkArrays  # of the integrated neurons (network.audible_neurons)
-    kept: np.ndarray  # their indices among the set's neurons
-    structure: LayerStructure
+    kept: np.ndarray  # their indices among the merged set's neurons
+    structures: list[LayerStructure]  # per gait, network indices into `net`
+    frequency: np.ndarray  # (G,) rad/s, each gait's learned basic frequency ω_g
     oscillators: network.Oscillators  # the running-mode oscillators
     load: LoadReadout  # the expected load balance
     targets: Targets  # the motor targets
 
 
-def layer_readout(net: network.LcpgnnSet) -> LayerReadout:
+def _fundamental(net: network.LcpgnnSet, name: str) -> complex:
+    """Phasor of network `name`'s fundamental (its ratio-1 neurons) on the locked cycle at root
+    phase 0: the output's first harmonic is Re(F e^{iθ})."""
+    xy = network.locked_state(net).reshape(2, -1)
+    first = sum(len(n.neurons) for n in net.networks[:net.names.index(name)])
+    neurons = net.networks[net.names.index(name)].neurons
+    return sum(u.amplitude * complex(xy[0, first + i], xy[1, first + i])
+               for i, u in enumerate(neurons) if u.ratio == 1.0)
+
+
+def gait_alignment(sets: list[network.LcpgnnSet]) -> np.ndarray:
+    """Δ_g (G, rad): the lag of gait g's root behind set 0's at which every gait's expected
+    load balance has its fundamental at one phase (the weight shifts to the left foot at one
+    phase of the shared rhythm). Δ_0 = 0; a single set has nothing to align."""
+    if len(sets) == 1:
+        return np.zeros(1)
+    phasors = [_fundamental(s, LOAD_NETWORK) for s in sets]
+    for g, f in enumerate(phasors):
+        if abs(f) == 0:
+            raise InputError(f"network set {g}'s {LOAD_NETWORK} has no fundamental: its "
+                             "rhythm cannot be aligned with the other gaits'")
+    return np.array([float(np.angle(f / phasors[0])) for f in phasors])
+
+
+def _shifted(st: LayerStructure, first: int) -> LayerStructure:
+    """`st` with its network indices moved by `first` (its set's place in a merged set)."""
+    def moved(i):
+        return np.where(i >= 0, i + first, i)
+    return dataclasses.replace(st, motor_network=st.motor_network + first,
+                               turn_left=moved(st.turn_left), turn_right=moved(st.turn_right),
+                               load=st.load + first)
+
+
+def layer_readout(sets) -> LayerReadout:
+    """The readout of the gaits `sets` (a list, set 0 the master; or one set) on one rhythm."""
+    sets = [sets] if isinstance(sets, network.LcpgnnSet) else list(sets)
+    own = [layer_structure(s) for s in sets]
+    net = network.merged(sets, list(gait_alignment(sets)))
     full = network.arrays(net)
     kept = network.audible_neurons(full, SILENT_RAD)
     a = network.subset(full, kept)
-    st = layer_structure(net)
+    firsts = np.cumsum([0] + [len(s.networks) for s in sets[:-1]])
+    structures = [_shifted(st, int(f)) for st, f in zip(own, firsts, strict=True)]
+    sign = np.concatenate([st.neuron_sign for st in own])[kept]
     W = a.membership * a.amplitude / math.sqrt(net.oscillator.mu)
-    has_l, has_r = st.turn_left >= 0, st.turn_right >= 0
-    turn_l = np.where(has_l[:, None], W[st.turn_left], 0.0)
-    turn_r = np.where(has_r[:, None], W[st.turn_right] * st.neuron_sign[kept], 0.0) \
-        * st.turn_sign[:, None]
-    rows = np.vstack([W[st.motor_network], turn_l, turn_r])
-    nonzero = [np.flatnonzero(row) for row in rows]
-    start = np.concatenate([[0], np.cumsum([len(i) for i in nonzero])]).astype(np.int64)
-    index = np.concatenate(nonzero).astype(np.int64)
-    weight = np.concatenate([row[i] for row, i in zip(rows, nonzero, strict=True)])
-    load_i = np.flatnonzero(W[st.load]).astype(np.int64)
-    load_w = W[st.load][load_i]
+    starts, indices, weights, offsets, lefts, rights = [], [], [], [], [], []
+    load_i, load_w = [], []
+    entries = 0
+    for st in structures:
+        has_l, has_r = st.turn_left >= 0, st.turn_right >= 0
+        turn_l = np.where(has_l[:, None], W[st.turn_left], 0.0)
+        turn_r = np.where(has_r[:, None], W[st.turn_right] * sign, 0.0) * st.turn_sign[:, None]
+        rows = np.vstack([W[st.motor_network], turn_l, turn_r])
+        nonzero = [np.flatnonzero(row) for row in rows]
+        starts.append(entries + np.concatenate([[0], np.cumsum([len(i) for i in nonzero])]))
+        entries = int(starts[-1][-1])
+        indices += nonzero
+        weights += [row[i] for row, i in zip(rows, nonzero, strict=True)]
+        offsets.append(a.offset[st.motor_network].astype(float))
+        lefts.append(np.where(has_l, a.offset[st.turn_left], 0.0))
+        rights.append(np.where(has_r, a.offset[st.turn_right], 0.0) * st.turn_sign)
+        load_i.append(np.flatnonzero(W[st.load]).astype(np.int64))
+        load_w.append(W[st.load][load_i[-1]])
+    li, lw = np.concatenate(load_i), np.concatenate(load_w)
+    st = structures[0]
     return LayerReadout(
-        net=net, arrays=a, kept=kept, structure=st,
+        sets=sets, net=net, arrays=a, kept=kept, structures=structures,
+        frequency=np.array([s.frequency for s in sets], dtype=float),
         oscillators=network.oscillator_arrays(a, a.bias, a.phase_offset, net.oscillator),
-        load=LoadReadout(load_i, load_w, load_w * a.ratio[load_i], float(a.offset[st.load])),
-        targets=Targets(start, index, weight, a.offset[st.motor_network].astype(float),
-                        np.where(has_l, a.offset[st.turn_left], 0.0),
-                        np.where(has_r, a.offset[st.turn_right], 0.0) * st.turn_sign,
+        load=LoadReadout(li, lw, lw * a.ratio[li],
+                         np.concatenate([[0], np.cumsum([len(i) for i in load_i])]).astype(
+                             np.int64),
+                         np.array([a.offset[s.load] for s in structures], dtype=float)),
+        targets=Targets(np.array(starts, dtype=np.int64),
+                        np.concatenate(indices).astype(np.int64), np.concatenate(weights),
+                        np.array(offsets), np.array(lefts), np.array(rights),
                         st.scale_class[st.motor_network].astype(np.int64),
                         *(i.astype(np.int64) for i in (st.hip_pitch, st.knee,
                                                        st.ankle_pitch, st.ankle_roll))),
@@ -141,25 +198,26 @@ def layer_state(r: LayerReadout, theta0: float = 0.0, psi: float = 0.0,
     return np.concatenate([xy.ravel(), [psi], g])
 
 
-def held_state(r: LayerReadout, policy, yaw_rate: float) -> np.ndarray:
+def held_state(r: LayerReadout, policy, yaw_rate: float, weights) -> np.ndarray:
     """The discrete layer's start state: the locked cycle, and the inputs held at t = 0 (silent
-    sensors, the policy and the yaw-rate command the run starts with)."""
-    return np.concatenate([layer_state(r), np.zeros(5), policy, [yaw_rate]])
+    sensors, the policy, the yaw-rate command and the gait weights the run starts with)."""
+    return np.concatenate([layer_state(r), np.zeros(5), policy, [yaw_rate], weights])
 
 
-def layer_rhs(r: LayerReadout, s, t: float, policy, gyro, feet, yaw_cmd, feedback: bool,
-              onset_s: float):
-    """(ṡ, turn, turn rate) of the layer's state s = [x (K), y (K), ψ, g (2)]."""
+def layer_rhs(r: LayerReadout, s, t: float, policy, weights, gyro, feet, yaw_cmd,
+              feedback: bool, onset_s: float):
+    """(ṡ, turn, turn rate) of the layer's state s = [x (K), y (K), ψ, g (2)] under gait
+    weights `weights` (G)."""
     ds = np.empty_like(s)
-    turn, dturn = layer_rhs_kernel(s, float(t), policy, gyro, feet, yaw_cmd, feedback,
-                                   onset_s, r.net.frequency, r.oscillators, r.load, ds)
+    turn, dturn = layer_rhs_kernel(s, float(t), policy, weights, gyro, feet, yaw_cmd,
+                                   feedback, onset_s, r.frequency, r.oscillators, r.load, ds)
     return ds, turn, dturn
 
 
-def layer_targets(r: LayerReadout, s, ds, turn, dturn, t: float, policy, feedback: bool,
-                  onset_s: float) -> np.ndarray:
+def layer_targets(r: LayerReadout, s, ds, turn, dturn, t: float, policy, weights,
+                  feedback: bool, onset_s: float) -> np.ndarray:
     """[q (25), q̇ (25)] at state s with rates (ds, turn, dturn) from layer_rhs."""
     out = np.empty(2 * len(MOTORS), dtype=s.dtype)
-    layer_targets_kernel(s, ds, turn, dturn, float(t), policy, feedback, onset_s, r.targets,
-                         out)
+    layer_targets_kernel(s, ds, turn, dturn, float(t), policy, weights, feedback, onset_s,
+                         r.targets, out)
     return out

@@ -352,6 +352,38 @@ def network_set(frequency: float, networks: list[OutputNetwork],
                               networks=networks, couplings=couplings))
 
 
+def merged(sets: list[LcpgnnSet], offsets: list[float]) -> LcpgnnSet:
+    """Several sets on one rhythm: their networks gait-major (set g > 0's renamed `g/<name>`),
+    their couplings renumbered, and set g's root (its network 0) following set 0's root
+    delayed by offsets[g] − offsets[0] (rad, weight 1). The sets must share the oscillator
+    constants. The merged set's frequency and method are set 0's (its metrics: none). One set
+    is returned as it is."""
+    if not sets:
+        raise InputError("merging needs at least one network set")
+    if len(offsets) != len(sets):
+        raise InputError(f"{len(offsets)} phase offsets for {len(sets)} network sets")
+    for g, s in enumerate(sets):
+        validate(s)
+        if s.oscillator != sets[0].oscillator:
+            raise InputError(f"network set {g} has other oscillator constants ({s.oscillator}) "
+                             f"than set 0 ({sets[0].oscillator}): sets on one rhythm share them")
+        _finite(f"offsets[{g}]", offsets[g])
+    if len(sets) == 1:
+        return sets[0]
+    networks, couplings = [], []
+    for g, s in enumerate(sets):
+        first = len(networks)
+        networks += s.networks if g == 0 else [renamed(n, f"{g}/{n.name}") for n in s.networks]
+        couplings += [Coupling(c.source + first, c.target + first, c.phase_offset, c.weight)
+                      for c in s.couplings]
+        if g > 0:
+            couplings.append(Coupling(0, first, float(offsets[g]) - float(offsets[0]), 1.0))
+    methods = {s.method for s in sets}
+    return validate(LcpgnnSet(method=sets[0].method if len(methods) == 1 else "manual",
+                              frequency=sets[0].frequency, oscillator=sets[0].oscillator,
+                              networks=networks, couplings=couplings))
+
+
 def renamed(network: OutputNetwork, name: str, sign: float = 1.0) -> OutputNetwork:
     """A copy of `network` under a new name; sign -1 mirrors the trajectory about zero
     (e.g. a roll joint on the other side)."""
