@@ -198,6 +198,28 @@ def test_the_fast_gait_walks_at_the_competition_cap_within_its_motors():
     assert s["forward_speed_mps"] >= 0.27
 
 
+def test_speed_is_a_command_over_the_basic_gaits():
+    # The MLR weighs the slow, default and fast gaits by the commanded speed: weights that do
+    # not reach the CPG layer, or crossfades read from the wrong end, leave the walk at one
+    # speed. Measured 2026-12-20 on 6 s walks: 0.125 → 0.125 m/s, 0.25 → 0.255.
+    for command in (0.125, 0.25):
+        s = run_walk(WalkScenario(simulation_duration=4.0, gaits=["slow", "default", "fast"],
+                                  path=PathSpec(speed=command))).summary
+        assert not s["fell"] and s["overspeed"] is None
+        assert s["forward_speed_mps"] == pytest.approx(command, rel=0.1)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--gaits", "slow,default,fast", "--speed", "0.4"],
+     "speed 0.4 m/s is above what the MLR's gaits reach: 0.303 m/s (fast)"),
+    (["--gaits", "slow,default", "--cpg", "fast"], "not two of them"),
+    (["--gaits", "slow,quick"], "quick")])
+def test_bad_gaits_or_speeds_are_one_line_exit_2(capsys, args, message):
+    assert main(["walk", "--duration", "1", *args]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and "\n" not in err
+
+
 # --- the done-when figures (slow) ---------------------------------------------------
 
 @pytest.mark.slow

@@ -89,6 +89,7 @@ WALK_FLAGS = [
     (["--imu-noise", "0.02", "--fsr-noise", "0.4", "--sensor-delay-ms", "3"],
      "{sensor_noise: {gyro_radps: 0.02, fsr_N: 0.4, delay_s: 0.003}}"),
     (["--cpg", "{net}"], "{cpg_network: '{net}'}"),
+    (["--gaits", "slow,default"], "{gaits: [slow, default]}"),
     (["--feedback", "vision", "--camera-size", "320x240", "--camera-record", "{frames}"],
      "{hldu: {mode: vision, camera: {width: 320, height: 240}}, camera_record: '{frames}'}"),
 ]

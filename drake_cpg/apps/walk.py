@@ -23,7 +23,7 @@ import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import SimulatorConfig
 from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.systems.primitives import Adder, ConstantVectorSource, ZeroOrderHold
+from pydrake.systems.primitives import Adder, ZeroOrderHold
 
 from drake_cpg.apps.walk_metrics import summarise_walk, vision_summary
 from drake_cpg.cpg.balance import BalanceConfig, BalanceReflexes
@@ -34,7 +34,7 @@ from drake_cpg.cpg.policy import Policy
 from drake_cpg.errors import InputError
 from drake_cpg.hldu.camera_recorder import AddCameraRecorder
 from drake_cpg.hldu.decision import Hldu, HlduConfig
-from drake_cpg.hldu.paths import PathSpec, path_length
+from drake_cpg.hldu.paths import PathSpec, has_speed_profile, path_length
 from drake_cpg.hldu.strip import AddPathStrip
 from drake_cpg.hldu.vision import AddPathVision, PathVision
 from drake_cpg.io import require_finite
@@ -42,7 +42,16 @@ from drake_cpg.llj.builders import AddNaoWithLlj, ConnectDesiredState
 from drake_cpg.llj.pid import LljConfig
 from drake_cpg.mlr.mapping import GaitFigures
 from drake_cpg.mlr.payoff import PayoffConfig
-from drake_cpg.mlr.system import KNOTS, MlrParams, MlrPolicy, default_knots
+from drake_cpg.mlr.system import (
+    KNOTS,
+    GaitStimulation,
+    MlrParams,
+    MlrPolicy,
+    check_reach,
+    default_grid,
+    default_knots,
+    hand_speed_limits,
+)
 from drake_cpg.nao.attitude import AddTorsoAttitude
 from drake_cpg.nao.camera import AddNaoCamera, NaoCamera
 from drake_cpg.nao.disturbances import AddTorsoPush, PushConfig
@@ -81,6 +90,10 @@ class WalkScenario:
     # The CPG network set: a packaged basic gait by name (slow, default, fast) or a learned
     # set's YAML file; empty: the default.
     cpg_network: str = ""
+    # The basic gaits the hand-designed MLR weighs by the commanded speed, slow to fast
+    # (packaged names or set files; docs/mlr.md, "Speed"), in place of cpg_network; empty:
+    # cpg_network alone, whatever the speed. An `mlr` names its own (mlr.gaits).
+    gaits: list[str] = field(default_factory=list)
     # The gait's onset (s): the oscillations ramp up from the mean posture.
     onset_s: float = 1.0
     # Sample period of the sensors fed to the CPG (s): NAO reads them at 100 Hz.
@@ -116,6 +129,9 @@ class WalkScenario:
         if self.camera_record and self.hldu.mode != "vision":
             raise InputError("a camera record needs the vision HLDU (--feedback vision)")
         self.policy.validate()
+        if self.gaits and (self.cpg_network or self.mlr is not None):
+            raise InputError("give the basic gaits (gaits) or one CPG (cpg_network) or the "
+                             "MLR's parameters (mlr), not two of them")
         if self.mlr is not None:
             if self.policy != Policy() or not self.use_default_turn:
                 raise InputError("give the MLR's parameters (mlr) or a policy around which "
@@ -126,13 +142,24 @@ class WalkScenario:
         self.balance.validate()
         self.sensor_noise.validate(self.world.plant.time_step)
 
-    def mlr_params(self, gait: GaitFigures) -> MlrParams:
-        """The MLR this scenario walks with (the class comments)."""
+    def networks(self) -> list[str]:
+        """The CPG network sets the walk's layer runs, slow to fast."""
+        if self.mlr is not None and self.mlr.gaits.networks:
+            return list(self.mlr.gaits.networks)
+        return list(self.gaits) or [self.cpg_network]
+
+    def mlr_params(self, gaits: list[GaitFigures]) -> MlrParams:
+        """The MLR this scenario walks with (the class comments), on the figures of the
+        networks() it runs."""
         if self.mlr is not None:
             return self.mlr
         if not self.use_default_turn:
             return MlrParams(list(KNOTS), policies=[self.policy] * len(KNOTS))
-        return default_knots(gait, self.policy)
+        if len(gaits) == 1:
+            return default_knots(gaits[0], self.policy)
+        fades = [[a.speed_mps, b.speed_mps] for a, b in zip(gaits, gaits[1:], strict=False)]
+        return default_grid(gaits, GaitStimulation(list(self.gaits), fades), self.policy,
+                            speed_limits=hand_speed_limits(gaits))
 
 
 @dataclass
@@ -145,8 +172,9 @@ class WalkingDiagram:
     params: MlrParams  # the MLR the diagram was built with
     path: PathSpec  # and the path
     logs: Logs
-    # The continuous layer's holds: targets, policy, yaw rate (the discrete one holds them).
-    holds: tuple[ZeroOrderHold, ZeroOrderHold, ZeroOrderHold] | None = None
+    # The continuous layer's holds: targets, policy, yaw rate, gait weights (the discrete one
+    # holds them).
+    holds: tuple[ZeroOrderHold, ...] | None = None
     camera: NaoCamera | None = None  # vision only
     vision: PathVision | None = None
     noise: NoisySensors | None = None  # with sensor noise or delay
@@ -177,14 +205,15 @@ class WalkingDiagram:
         mlr_context = self.mlr.GetMyMutableContextFromRoot(root_context)
         self.mlr.set_knots(mlr_context, params.matrix())
         self.hldu.set_path(self.hldu.GetMyMutableContextFromRoot(root_context), path)
-        policy, yaw_rate, _ = self.mlr.command_policy(
+        policy, yaw_rate, weights = self.mlr.command_policy(
             mlr_context, self.hldu.start_state(path)[0], path.speed)
-        start = self.cpg.start_targets(policy)
+        start = self.cpg.start_targets(policy, weights)
         if self.holds is None:
             self.cpg.SetStart(self.cpg.GetMyMutableContextFromRoot(root_context), policy,
-                              yaw_rate=yaw_rate)
+                              weights, yaw_rate)
         else:
-            for hold, value in zip(self.holds, (start, policy, [yaw_rate]), strict=True):
+            for hold, value in zip(self.holds, (start, policy, [yaw_rate], weights),
+                                   strict=True):
                 hold.SetVectorState(hold.GetMyMutableContextFromRoot(root_context), value)
         if self.noise is not None:
             self.noise.seed_sources(root_context, self.noise_seed)
@@ -204,9 +233,11 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
     path laid on the ground as a strip; NAO starts standing in the CPG's mean posture. Logs
     as AddNaoLogs, with desired_state the targets the LLJ gets, the CPG's rhythm_phase, the
     HLDU's command and path_errors, and (vision) the camera's path estimates."""
-    net = net or load_network(scenario.cpg_network)
-    gait = GaitFigures.of(net)
-    params, path, config = scenario.mlr_params(gait), scenario.path, scenario.hldu
+    nets = [net] if net is not None else [load_network(n) for n in scenario.networks()]
+    gaits = [GaitFigures.of(n) for n in nets]
+    params, path, config = scenario.mlr_params(gaits), scenario.path, scenario.hldu
+    top = max(row[2] for row in path.waypoints) if has_speed_profile(path) else path.speed
+    check_reach(params, gaits, scenario.networks(), float(top))
     builder = DiagramBuilder()
     nao, sensors, llj = AddNaoWithLlj(builder, scenario.world, scenario.llj)
     time_step = scenario.world.plant.time_step
@@ -218,14 +249,16 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
         felt = noise.sensors
     hldu = builder.AddNamedSystem("hldu", Hldu(path, config,
                                                nao.plant.num_multibody_states()))
-    start_policy = params.policy_vector(hldu.start_state(path)[0], path.speed)
+    mlr = builder.AddNamedSystem("mlr", MlrPolicy(params, gaits))
+    start_policy, _, start_weights = mlr.command_policy(
+        mlr.CreateDefaultContext(), hldu.start_state(path)[0], path.speed)
     cpg = builder.AddNamedSystem("cpg", MakeCpgLayer(
-        net, scenario.feedback_pathways, scenario.onset_s,
+        nets, scenario.feedback_pathways, scenario.onset_s,
         time_step=time_step if scenario.cpg_discrete else 0.0,
-        initial_policy=start_policy, sensor_period=scenario.sensor_period_s))
-    mlr = builder.AddNamedSystem("mlr", MlrPolicy(params, gait))
+        initial_policy=start_policy, initial_weights=start_weights,
+        sensor_period=scenario.sensor_period_s))
     builder.Connect(hldu.command_output, mlr.command_input)
-    reach = scenario.simulation_duration * gait.speed_mps * 1.3 + 0.5
+    reach = scenario.simulation_duration * max(g.speed_mps for g in gaits) * 1.3 + 0.5
     AddPathStrip(builder, path, min(reach, path_length(path)))
     extra = {"command": hldu.command_output, "path_errors": hldu.path_errors_output}
     balanced = scenario.feedback_pathways and scenario.balance.active()
@@ -252,7 +285,9 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
                                    cpg.foot_forces_input),
                                   ("policy_hold", mlr.policy_output, cpg.policy_input),
                                   ("yaw_rate_hold", mlr.yaw_rate_command_output,
-                                   cpg.yaw_rate_command_input)):
+                                   cpg.yaw_rate_command_input),
+                                  ("gait_weights_hold", mlr.gait_weights_output,
+                                   cpg.gait_weights_input)):
         if scenario.cpg_discrete:
             builder.Connect(port, cpg_input)
             continue
@@ -260,9 +295,6 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
                                                                  port.size()))
         builder.Connect(port, holds[name].get_input_port())
         builder.Connect(holds[name].get_output_port(), cpg_input)
-    # The layer's gaits blend by fixed weights (its initial ones: one gait alone).
-    weights = builder.AddNamedSystem("gait_weights", ConstantVectorSource(cpg.initial_weights))
-    builder.Connect(weights.get_output_port(), cpg.gait_weights_input)
     targets = cpg.desired_state_output
     if not scenario.cpg_discrete:
         holds["command_hold"] = builder.AddNamedSystem("command_hold", ZeroOrderHold(
@@ -290,13 +322,14 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
     logs = AddNaoLogs(builder, nao, sensors, targets, scenario.log_period_s,
                       rhythm_phase=cpg.rhythm_phase_output, **extra)
     # Start in the posture the CPG commands at t = 0 (its offsets, before the onset).
-    start = cpg.start_targets(start_policy)
+    start = cpg.start_targets(start_policy, start_weights)
     set_default_stance(nao.plant, nao.model, dict(zip(MOTORS, start[:len(MOTORS)],
                                                       strict=True)))
     return WalkingDiagram(builder.Build(), nao, cpg, mlr, hldu, params, path, logs,
                           None if scenario.cpg_discrete else tuple(
                               holds[n] for n in ("command_hold", "policy_hold",
-                                                 "yaw_rate_hold")), camera, vision, noise,
+                                                 "yaw_rate_hold", "gait_weights_hold")),
+                          camera, vision, noise,
                           scenario.sensor_noise.seed)
 
 

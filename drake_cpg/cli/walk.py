@@ -57,8 +57,8 @@ SHORTHANDS = (
               f"{MIN_TURN_RADIUS_M:g})", {"type": float, "metavar": "R"}),
     Shorthand("--turn", ("path.turn",), "arc direction, an s-curve's first turn (default "
               "left)", {"choices": ("left", "right")}),
-    Shorthand("--speed", ("path.speed",), "commanded speed, m/s (payoff)",
-              {"type": float, "metavar": "V"}),
+    Shorthand("--speed", ("path.speed",), "commanded speed, m/s: the payoff's, and with "
+              "--gaits what the MLR walks", {"type": float, "metavar": "V"}),
     Shorthand("--policy", ("policy", "mlr"), "a policy vector (drake_cpg.cpg.policy: the "
               "hand-designed MLR is built around it), or an MLR parameter file (`curvatures:` "
               "and `policies:`, as `drake-cpg train` writes DIR/policy.yaml)",
@@ -78,6 +78,9 @@ SHORTHANDS = (
               lambda ms: {"sensor_noise.delay_s": ms / 1000.0}),
     Shorthand("--cpg", ("cpg_network",), "the packaged CPG of a basic gait (slow, default or fast: "
               "docs/gait.md), or a learned network set file", {"metavar": "NAME|NET.yaml"}),
+    Shorthand("--gaits", ("gaits",), "the basic gaits the hand-designed MLR blends by the "
+              "commanded speed, slow to fast, e.g. slow,default,fast (docs/mlr.md, Speed)",
+              {"metavar": "NAME,NAME"}, lambda text: {"gaits": text.split(",")}),
     Shorthand("--feedback", ("hldu.mode",), "where the HLDU sees the robot relative to the "
               "path: the plant's pose (default) or NAO's own camera",
               {"choices": ("ground-truth", "vision")}),

@@ -176,6 +176,21 @@ def default_grid(gaits: list[GaitFigures], stimulation: GaitStimulation,
                      policies).validate()
 
 
+def hand_speed_limits(gaits: list[GaitFigures], curvatures=KNOTS) -> list[float]:
+    """The hand-designed grid's cap on the stimulation at each knot curvature: every gait on
+    arcs of 1 m and more, all but the fastest on tighter ones (the fast gait's joints are
+    driven past their no-load speed on 0.5 m arcs, docs/gait.md)."""
+    return [gaits[-1].speed_mps if c <= 1.0 else gaits[-2].speed_mps for c in curvatures]
+
+
+def check_reach(params: MlrParams, gaits: list[GaitFigures], names: list[str],
+                speed: float) -> None:
+    """InputError when an MLR over speeds is asked for more than its fastest gait walks."""
+    if params.rows > 1 and speed > gaits[-1].speed_mps:
+        raise InputError(f"speed {speed:g} m/s is above what the MLR's gaits reach: "
+                         f"{gaits[-1].speed_mps:.3g} m/s ({names[-1]})")
+
+
 def _along_curvature(row: np.ndarray, curvatures: np.ndarray, magnitude: float) -> np.ndarray:
     if len(curvatures) == 1 or magnitude <= curvatures[0]:
         return row[0].copy()
