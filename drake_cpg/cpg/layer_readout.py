@@ -97,7 +97,6 @@ class LayerReadout:
     """Everything fixed about the gaits' network sets as the walking layer, as the kernels take
     it (built once per system). Gait g's targets and expected load are row block g."""
 
-    sets: list[network.LcpgnnSet]  # the gaits, in the order of the layer's gait weights
     net: network.LcpgnnSet  # the sets merged on set 0's rhythm (network.merged)
     arrays: network.NetworkArrays  # of the integrated neurons (network.audible_neurons)
     kept: np.ndarray  # their indices among the merged set's neurons
@@ -141,9 +140,9 @@ def _shifted(st: LayerStructure, first: int) -> LayerStructure:
                                load=st.load + first)
 
 
-def layer_readout(sets) -> LayerReadout:
-    """The readout of the gaits `sets` (a list, set 0 the master; or one set) on one rhythm."""
-    sets = [sets] if isinstance(sets, network.LcpgnnSet) else list(sets)
+def layer_readout(sets: list[network.LcpgnnSet]) -> LayerReadout:
+    """The readout of the gaits `sets` (set 0 the master) on one rhythm."""
+    sets = list(sets)
     own = [layer_structure(s) for s in sets]
     net = network.merged(sets, list(gait_alignment(sets)))
     full = network.arrays(net)
@@ -174,7 +173,7 @@ def layer_readout(sets) -> LayerReadout:
     li, lw = np.concatenate(load_i), np.concatenate(load_w)
     st = structures[0]
     return LayerReadout(
-        sets=sets, net=net, arrays=a, kept=kept, structures=structures,
+        net=net, arrays=a, kept=kept, structures=structures,
         frequency=np.array([s.frequency for s in sets], dtype=float),
         oscillators=network.oscillator_arrays(a, a.bias, a.phase_offset, net.oscillator),
         load=LoadReadout(li, lw, lw * a.ratio[li],
