@@ -71,7 +71,7 @@ class WalkRunner:
         self.build_s = time.perf_counter() - start
 
     def _diagram(self, scenario: WalkScenario):
-        knots = tuple(scenario.mlr_params(self.gait).curvatures)
+        knots = tuple(scenario.mlr_params([self.gait]).curvatures)
         if knots not in self._diagrams:
             built = MakeWalkingDiagram(scenario, net=self._net)
             skip_witness_lookups()
