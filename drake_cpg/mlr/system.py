@@ -59,7 +59,9 @@ class GaitStimulation:
     slow to fast, as packaged names or network set files, and the crossfade [from, to] (m/s)
     between each and the next. No networks: the walk's one CPG (its `cpg_network`)."""
 
+    # The basic gaits' CPGs, slow to fast: packaged names or network set files.
     networks: list[str] = field(default_factory=list)
+    # [from, to] m/s between each gait and the next, increasing, not overlapping.
     crossfades: list[list[float]] = field(default_factory=list)
 
     def validate(self) -> "GaitStimulation":
