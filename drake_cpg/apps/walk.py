@@ -34,7 +34,7 @@ from drake_cpg.cpg.policy import Policy
 from drake_cpg.errors import InputError
 from drake_cpg.hldu.camera_recorder import AddCameraRecorder
 from drake_cpg.hldu.decision import Hldu, HlduConfig
-from drake_cpg.hldu.paths import PathSpec, has_speed_profile, path_length
+from drake_cpg.hldu.paths import PathSpec, path_length, top_speed
 from drake_cpg.hldu.strip import AddPathStrip
 from drake_cpg.hldu.vision import AddPathVision, PathVision
 from drake_cpg.io import require_finite
@@ -190,8 +190,7 @@ class WalkingDiagram:
         """The policy the CPG layer starts with under `params` on `path` (default: the built
         ones): the MLR's at the HLDU's first command."""
         params, path = params or self.params, path or self.path
-        kappa = self.hldu.start_state(path)[0]
-        return Policy.from_vector(params.policy_vector(kappa, path.speed))
+        return Policy.from_vector(params.policy_vector(*self.hldu.start_command(path)))
 
     def set_episode(self, root_context, params: MlrParams, path: PathSpec) -> None:
         """Makes a context (at its defaults) start a walk under other MLR parameters and on
@@ -206,7 +205,7 @@ class WalkingDiagram:
         self.mlr.set_knots(mlr_context, params.matrix())
         self.hldu.set_path(self.hldu.GetMyMutableContextFromRoot(root_context), path)
         policy, yaw_rate, weights = self.mlr.command_policy(
-            mlr_context, self.hldu.start_state(path)[0], path.speed)
+            mlr_context, *self.hldu.start_command(path))
         start = self.cpg.start_targets(policy, weights)
         if self.holds is None:
             self.cpg.SetStart(self.cpg.GetMyMutableContextFromRoot(root_context), policy,
@@ -236,8 +235,7 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
     nets = [net] if net is not None else [load_network(n) for n in scenario.networks()]
     gaits = [GaitFigures.of(n) for n in nets]
     params, path, config = scenario.mlr_params(gaits), scenario.path, scenario.hldu
-    top = max(row[2] for row in path.waypoints) if has_speed_profile(path) else path.speed
-    check_reach(params, gaits, scenario.networks(), float(top))
+    check_reach(params, gaits, scenario.networks(), top_speed(path))
     builder = DiagramBuilder()
     nao, sensors, llj = AddNaoWithLlj(builder, scenario.world, scenario.llj)
     time_step = scenario.world.plant.time_step
@@ -250,8 +248,8 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
     hldu = builder.AddNamedSystem("hldu", Hldu(path, config,
                                                nao.plant.num_multibody_states()))
     mlr = builder.AddNamedSystem("mlr", MlrPolicy(params, gaits))
-    start_policy, _, start_weights = mlr.command_policy(
-        mlr.CreateDefaultContext(), hldu.start_state(path)[0], path.speed)
+    start_policy, _, start_weights = mlr.command_policy(mlr.CreateDefaultContext(),
+                                                        *hldu.start_command(path))
     cpg = builder.AddNamedSystem("cpg", MakeCpgLayer(
         nets, scenario.feedback_pathways, scenario.onset_s,
         time_step=time_step if scenario.cpg_discrete else 0.0,

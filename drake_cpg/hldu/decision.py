@@ -133,6 +133,10 @@ class Hldu(LeafSystem):
                                       self.config.lookahead_m)[0]
         return np.array([np.clip(ahead, -MAX_CURVATURE, MAX_CURVATURE), 0, 0, 0, 0, 0])
 
+    def start_command(self, path: paths.PathSpec) -> tuple[float, float]:
+        """The command at t = 0 on `path`: (κ_cmd 1/m, speed m/s)."""
+        return float(self.start_state(path)[0]), float(paths.command_speed(path, [0.0])[0])
+
     def path(self, context) -> paths.PathSpec:
         return context.get_abstract_parameter(self._path_index).get_value().spec
 

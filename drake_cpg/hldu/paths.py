@@ -29,7 +29,7 @@ either, and arrays: arc lengths s (N,) m from the start, positions xy (N, 2) m, 
 | `path_length(path)`                       | m; inf for straight and arc                     |
 | `end_reached(path, s)`                    | s at the end (N,) bool                          |
 | `fit_circle(xy)`                          | centre (2,) m, radius m                         |
-| `command_speed(spec, s)`                  | commanded speed (N,) m/s at arc lengths s       |
+| `command_speed(spec, s)`, `top_speed(spec)` | commanded speed (N,) m/s at arc lengths s; its top |
 | `load_waypoints(file)`                    | (N, 2) m, or (N, 3) with speeds, from a file    |
 
 Rows of xy are independent points everywhere except in `progress`, which reads them as one
@@ -140,6 +140,13 @@ def _check_waypoints(rows, where: str = "") -> np.ndarray:
 def has_speed_profile(spec: PathSpec) -> bool:
     """Whether `spec` commands its speed per waypoint (a spline of [x, y, v] rows)."""
     return spec.kind == "spline" and len(spec.waypoints) > 0 and np.size(spec.waypoints[0]) == 3
+
+
+def top_speed(spec: PathSpec) -> float:
+    """The highest speed `spec` commands, m/s."""
+    if not has_speed_profile(spec):
+        return float(spec.speed)
+    return float(max(row[2] for row in spec.waypoints))
 
 
 def command_speed(spec: PathSpec, s) -> np.ndarray:
