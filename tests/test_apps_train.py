@@ -163,6 +163,9 @@ def test_another_configuration_or_a_used_dir_is_refused_and_nothing_changes(tmp_
     # On main: "a rollout worker could not build the walking diagram".
     (["--timeout", "1e-9"], "rollout timeout 1e-09 s is outside 1–86400 s"),
     (["--timeout", "1e300"], "rollout timeout 1e+300 s is outside 1–86400 s"),
+    # Not built yet: the rollouts would walk one CPG and drop the gaits without a word.
+    (["--scenario-text", "{episode: {gaits: [slow, default]}}"],
+     "training over basic gaits (episode.gaits) is not built yet"),
 ])
 def test_bad_input_is_one_line_exit_2(tmp_path, capsys, monkeypatch, args, message):
     # Refused before any work: no rollout worker is started (they build walking diagrams).

@@ -130,6 +130,9 @@ class TrainConfig:
         require_finite("velocity penalty", self.velocity_penalty, nonnegative=True)
         require_int("seed", self.seed)
         self.episode.validate()
+        if self.episode.gaits:
+            raise InputError("train learns the MLR of one CPG (episode.cpg_network); training "
+                             "over basic gaits (episode.gaits) is not built yet")
         return self
 
     def rollouts(self) -> int:
