@@ -157,6 +157,12 @@ class WalkScenario:
             return MlrParams(list(KNOTS), policies=[self.policy] * len(KNOTS))
         if len(gaits) == 1:
             return default_knots(gaits[0], self.policy)
+        names = self.networks()
+        for i, (a, b) in enumerate(zip(gaits, gaits[1:], strict=False)):
+            if b.speed_mps <= a.speed_mps:
+                raise InputError(f"gaits must go from slow to fast: {names[i + 1]} "
+                                 f"({b.speed_mps:.3g} m/s) comes after {names[i]} "
+                                 f"({a.speed_mps:.3g} m/s)")
         fades = [[a.speed_mps, b.speed_mps] for a, b in zip(gaits, gaits[1:], strict=False)]
         return default_grid(gaits, GaitStimulation(list(self.gaits), fades), self.policy,
                             speed_limits=hand_speed_limits(gaits))
