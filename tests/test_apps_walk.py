@@ -214,6 +214,7 @@ def test_speed_is_a_command_over_the_basic_gaits():
      "speed 0.4 m/s is above what the MLR's gaits reach: 0.303 m/s (fast)"),
     (["--gaits", "slow,default", "--cpg", "fast"], "not two of them"),
     (["--gaits", "slow,quick"], "quick"),
+    (["--gaits", "slow,,fast"], "gaits must each name a CPG network, got ['slow', '', 'fast']"),
     (["--gaits", "fast,slow"], "gaits must go from slow to fast: slow (0.0991 m/s) comes after "
      "fast (0.303 m/s)")])
 def test_bad_gaits_or_speeds_are_one_line_exit_2(capsys, args, message):

@@ -129,6 +129,8 @@ class WalkScenario:
         if self.camera_record and self.hldu.mode != "vision":
             raise InputError("a camera record needs the vision HLDU (--feedback vision)")
         self.policy.validate()
+        if any(not name for name in self.gaits):
+            raise InputError(f"gaits must each name a CPG network, got {self.gaits}")
         if self.gaits and (self.cpg_network or self.mlr is not None):
             raise InputError("give the basic gaits (gaits) or one CPG (cpg_network) or the "
                              "MLR's parameters (mlr), not two of them")
