@@ -8,7 +8,8 @@
 # A short flag writes the same keys after both (`--duration 5` is {simulation_duration: 5}).
 # tests/test_cli_scenario.py walks every scenario in this file for a fraction of a second.
 
-# The defaults: 20 s straight at 0.2 m/s under the packaged CPG, steered by ground truth.
+# The defaults: 20 s straight at 0.15 m/s on the three basic gaits the hand-designed MLR
+# blends by speed, steered by ground truth.
 Default: {}
 
 # One of everything the walk offers: NAO's camera steering it along a spline, noisy and

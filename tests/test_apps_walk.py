@@ -198,15 +198,24 @@ def test_the_fast_gait_walks_at_the_competition_cap_within_its_motors():
     assert s["forward_speed_mps"] >= 0.27
 
 
-def test_speed_is_a_command_over_the_basic_gaits():
-    # The MLR weighs the slow, default and fast gaits by the commanded speed: weights that do
-    # not reach the CPG layer, or crossfades read from the wrong end, leave the walk at one
-    # speed. Measured 2026-12-20 on 6 s walks: 0.125 → 0.125 m/s, 0.25 → 0.255.
+def test_the_default_walk_takes_its_speed_from_the_command():
+    # Without --cpg or a policy the MLR weighs the slow, default and fast gaits by the
+    # commanded speed: weights that do not reach the CPG layer, crossfades read from the wrong
+    # end, or a default that is one gait leave the walk at one speed. Measured 2026-12-20 on
+    # 6 s walks: 0.125 → 0.125 m/s, 0.25 → 0.255.
     for command in (0.125, 0.25):
-        s = run_walk(WalkScenario(simulation_duration=4.0, gaits=["slow", "default", "fast"],
-                                  path=PathSpec(speed=command))).summary
+        s = run_walk(WalkScenario(simulation_duration=4.0, path=PathSpec(speed=command))).summary
         assert not s["fell"] and s["overspeed"] is None
         assert s["forward_speed_mps"] == pytest.approx(command, rel=0.1)
+
+
+def test_one_cpg_walks_at_its_own_pace_whatever_the_command():
+    # --cpg names one network and keeps the speed-blind MLR of before the gaits were blended:
+    # the grid leaking into it would make the two commands walk apart.
+    speeds = [run_walk(WalkScenario(simulation_duration=3.0, cpg_network="default",
+                                    path=PathSpec(speed=v))).summary["forward_speed_mps"]
+              for v in (0.1, 0.25)]
+    assert speeds[0] == speeds[1]
 
 
 @pytest.mark.parametrize("args, message", [
@@ -226,20 +235,20 @@ def test_bad_gaits_or_speeds_are_one_line_exit_2(capsys, args, message):
 # --- the done-when figures (slow) ---------------------------------------------------
 
 @pytest.mark.slow
-def test_twenty_seconds_straight():
-    s = run_walk(WalkScenario(simulation_duration=20.0)).summary
-    assert not s["fell"]
-    assert s["forward_speed_mps"] >= 0.15
-    assert abs(s["lateral_drift_m"]) < 0.1 * s["distance_m"]
-
-
-@pytest.mark.slow
-@pytest.mark.parametrize("radius", [0.5, 1.0, 2.0])
-def test_arcs_with_the_default_mapping(radius):
-    scenario = WalkScenario(path=PathSpec(kind="arc", radius=radius), simulation_duration=20.0)
-    s = run_walk(scenario).summary
-    assert not s["fell"]
-    assert s["fitted_radius_m"] == pytest.approx(radius, rel=0.25)
+@pytest.mark.parametrize("radius, turn", [(None, "left"), (0.5, "left"), (0.5, "right"),
+                                          (1.0, "left"), (1.0, "right"), (2.0, "left"),
+                                          (2.0, "right")])
+def test_the_default_walk_follows_straight_lines_and_arcs(radius, turn):
+    # The motor-model issue's done-when for the default walk: 20 s without a fall, lateral
+    # RMSE <= 2 cm, fitted radius within 5 %, the commanded 0.15 m/s within 5 %, no joint past
+    # its no-load speed. Measured 2026-12-20: 0.148–0.152 m/s, 1.5–1.7 cm, radii −3.5 to +2 %.
+    path = PathSpec() if radius is None else PathSpec(kind="arc", radius=radius, turn=turn)
+    s = run_walk(WalkScenario(path=path, simulation_duration=20.0)).summary
+    assert not s["fell"] and s["overspeed"] is None
+    assert s["lateral_rmse_m"] <= 0.02
+    assert s["forward_speed_mps"] == pytest.approx(path.speed, rel=0.05)
+    if radius is not None:
+        assert s["fitted_radius_m"] == pytest.approx(radius, rel=0.05)
 
 
 @pytest.mark.slow

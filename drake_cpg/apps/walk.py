@@ -32,6 +32,7 @@ from drake_cpg.cpg.network import LcpgnnSet
 from drake_cpg.cpg.persistence import load_network
 from drake_cpg.cpg.policy import Policy
 from drake_cpg.errors import InputError
+from drake_cpg.gait.params import BASIC_GAITS
 from drake_cpg.hldu.camera_recorder import AddCameraRecorder
 from drake_cpg.hldu.decision import Hldu, HlduConfig
 from drake_cpg.hldu.paths import PathSpec, path_length, top_speed
@@ -87,12 +88,13 @@ class WalkScenario:
     # step); false: the continuous system integrated by the Simulator (the reference, and
     # the one to linearise). Both give the same targets (docs/walking.md).
     cpg_discrete: bool = True
-    # The CPG network set: a packaged basic gait by name (slow, default, fast) or a learned
-    # set's YAML file; empty: the default.
+    # One CPG network set, walked at its own pace whatever the commanded speed: a packaged
+    # basic gait by name (slow, default, fast) or a learned set's YAML file; empty: the
+    # basic gaits below.
     cpg_network: str = ""
     # The basic gaits the hand-designed MLR weighs by the commanded speed, slow to fast
-    # (packaged names or set files; docs/mlr.md, "Speed"), in place of cpg_network; empty:
-    # cpg_network alone, whatever the speed. An `mlr` names its own (mlr.gaits).
+    # (packaged names or set files; docs/mlr.md, "Speed"); empty: BASIC_GAITS, unless
+    # cpg_network names one set. An `mlr` names its own (mlr.gaits).
     gaits: list[str] = field(default_factory=list)
     # The gait's onset (s): the oscillations ramp up from the mean posture.
     onset_s: float = 1.0
@@ -146,9 +148,11 @@ class WalkScenario:
 
     def networks(self) -> list[str]:
         """The CPG network sets the walk's layer runs, slow to fast."""
-        if self.mlr is not None and self.mlr.gaits.networks:
-            return list(self.mlr.gaits.networks)
-        return list(self.gaits) or [self.cpg_network]
+        if self.mlr is not None:
+            return list(self.mlr.gaits.networks) or [self.cpg_network]
+        if self.cpg_network:
+            return [self.cpg_network]
+        return list(self.gaits or BASIC_GAITS)
 
     def mlr_params(self, gaits: list[GaitFigures]) -> MlrParams:
         """The MLR this scenario walks with (the class comments), on the figures of the
@@ -166,7 +170,7 @@ class WalkScenario:
                                  f"({b.speed_mps:.3g} m/s) comes after {names[i]} "
                                  f"({a.speed_mps:.3g} m/s)")
         fades = [[a.speed_mps, b.speed_mps] for a, b in zip(gaits, gaits[1:], strict=False)]
-        return default_grid(gaits, GaitStimulation(list(self.gaits), fades), self.policy,
+        return default_grid(gaits, GaitStimulation(names, fades), self.policy,
                             speed_limits=hand_speed_limits(gaits))
 
 

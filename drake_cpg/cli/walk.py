@@ -76,10 +76,11 @@ SHORTHANDS = (
     Shorthand("--sensor-delay-ms", ("sensor_noise.delay_s",), "delay of the IMU and FSR "
               "readings, ms (whole plant steps)", {"type": float, "metavar": "D"},
               lambda ms: {"sensor_noise.delay_s": ms / 1000.0}),
-    Shorthand("--cpg", ("cpg_network",), "the packaged CPG of a basic gait (slow, default or fast: "
-              "docs/gait.md), or a learned network set file", {"metavar": "NAME|NET.yaml"}),
+    Shorthand("--cpg", ("cpg_network",), "walk one CPG at its own pace whatever --speed: the "
+              "packaged CPG of a basic gait (slow, default or fast: docs/gait.md), or a "
+              "learned network set file", {"metavar": "NAME|NET.yaml"}),
     Shorthand("--gaits", ("gaits",), "the basic gaits the hand-designed MLR blends by the "
-              "commanded speed, slow to fast, e.g. slow,default,fast (docs/mlr.md, Speed)",
+              "commanded speed, slow to fast (default slow,default,fast: docs/mlr.md, Speed)",
               {"metavar": "NAME,NAME"}, lambda text: {"gaits": text.split(",")}),
     Shorthand("--feedback", ("hldu.mode",), "where the HLDU sees the robot relative to the "
               "path: the plant's pose (default) or NAO's own camera",

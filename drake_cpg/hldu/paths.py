@@ -73,9 +73,11 @@ class PathSpec:
     kind: str = "straight"  # one of KINDS
     radius: float = 1.0  # m: arc, s-curve
     turn: str = "left"  # arc: which way it turns; s-curve: which way its first arc turns
-    speed: float = 0.2  # commanded speed along the path, m/s
+    # Commanded speed along the path, m/s; the default is the default basic gait's pace, at
+    # which the walk keeps every robustness row (docs/walking.md).
+    speed: float = 0.15
     # s-curve: the heading change of each of its two arcs, rad (<= π). With radius 1 m: 4 m of
-    # path, 20–24 s of walking at the NAO's 0.17–0.2 m/s.
+    # path, about 27 s of walking at 0.15 m/s.
     arc_angle: float = 2.0
     # spline: [[x, y], ...] m, the first one the start [0, 0] (required, not added); or
     # [[x, y, v], ...] with the commanded speed v (m/s) at each waypoint, instead of `speed`.
