@@ -1,5 +1,6 @@
 """Rollouts on one built diagram: a reset run is the fresh run, whatever ran before it."""
 
+import dataclasses
 import importlib.util
 import signal
 import time
@@ -21,7 +22,7 @@ from drake_cpg.cpg.policy import Policy
 from drake_cpg.errors import InputError
 from drake_cpg.hldu.paths import PathSpec
 from drake_cpg.mlr.mapping import GaitFigures
-from drake_cpg.mlr.system import default_knots
+from drake_cpg.mlr.system import default_grid, default_knots
 
 SCENARIO = WalkScenario(simulation_duration=1.5)
 GAIT = GaitFigures.of(load_network())
@@ -55,6 +56,26 @@ def test_a_pool_gives_the_serial_results_in_order():
     pooled = run_episodes(SCENARIO, episodes, workers=2)
     for a, b in zip(serial, pooled, strict=True):
         _same(a, b)
+
+
+def test_runner_builds_one_diagram_per_grid_and_gaits():
+    # The MLR's grid and gaits are structure of a built diagram: an episode over the three
+    # basic gaits must not be walked on the one-gait diagram of the same knot curvatures
+    # (keyed by curvatures alone, it was), nor a grid with another speed row on the first.
+    short = WalkScenario(simulation_duration=0.4)
+    gaits = WalkScenario(simulation_duration=0.4, gaits=["slow", "default", "fast"])
+    figs = [GaitFigures.of(load_network(n)) for n in gaits.networks()]
+    grid = gaits.mlr_params(figs)
+    runner = WalkRunner(short)
+    one = runner.run(Episode(default_knots(GAIT), PathSpec(speed=0.12)))
+    three = runner.run(Episode(grid, PathSpec(speed=0.12)))
+    _same(three, run_walk(dataclasses.replace(gaits, path=PathSpec(speed=0.12))).summary)
+    assert three["final_pose"] != one["final_pose"]
+    rows = default_grid(figs, grid.gaits, speed_limits=grid.speed_limits, speeds=[0.12])
+    assert rows.speeds != grid.speeds
+    runner.run(Episode(rows, PathSpec(speed=0.12)))
+    runner.run(Episode(default_knots(GAIT, ARC_POLICY), PathSpec()))  # the first one again
+    assert len(runner._diagrams) == 3
 
 
 @pytest.mark.parametrize("workers", [0, 2.5, "two", 10_000])

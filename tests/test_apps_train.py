@@ -13,19 +13,29 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
 from drake_cpg.apps.rollouts import DEFAULT_TIMEOUT_S, FAILED, Episode, Executor, LocalExecutor
-from drake_cpg.apps.train import TrainConfig, Training, initial_mlr, path_of, terms, train
+from drake_cpg.apps.train import (
+    TrainConfig,
+    Training,
+    gait_figures,
+    initial_mlr,
+    path_of,
+    terms,
+    train,
+)
 from drake_cpg.cli import main
-from drake_cpg.cpg.persistence import load_network
 from drake_cpg.cpg.policy import NAMES
 from drake_cpg.io import load_yaml_typed
-from drake_cpg.mlr.mapping import GaitFigures
 from drake_cpg.mlr.system import MlrParams
 
 ROOT = Path(__file__).resolve().parents[1]
+# A run of `train --curvatures 0,1 --iterations 2 --rollouts-per-iteration 3 --episode-s 1.0`
+# on main before speeds (abd578d): its checkpoint and its policy.yaml.
+DATA = ROOT / "tests" / "data" / "train_before_speeds"
 TINY = ["--curvatures", "0,-1,1", "--iterations", "2", "--rollouts-per-iteration", "3",
         "--episode-s", "1.0"]
 
@@ -41,8 +51,9 @@ def test_tiny_training_writes_its_outputs_and_walks(tmp_path, capsys):
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     # Knot 0: 3 candidates; knot 1: 3 candidates on +1 and −1; 2 iterations.
     assert summary["rollouts"] == 18 and summary["learner"] == "pg"
-    assert set(summary["curvatures"]) == {"0.0", "-1.0", "1.0"}
-    for evaluation in summary["curvatures"]["1.0"].values():
+    assert set(summary["cells"]) == {"0.0@0.2", "-1.0@0.2", "1.0@0.2"}
+    assert summary["evaluation"]["duration_s"] == 2.0  # held out: twice the rollouts' 1 s
+    for evaluation in summary["cells"]["1.0@0.2"].values():
         assert {"total", "smoothness", "precision", "speed", "velocity_penalty"} <= set(evaluation)
     assert (out / "learning_curve.png").read_bytes()[:4] == b"\x89PNG"
     mlr = load_yaml_typed(out / "policy.yaml", MlrParams).validate()
@@ -58,7 +69,7 @@ def test_tiny_training_writes_its_outputs_and_walks(tmp_path, capsys):
     # policy.yaml is the best MLR of the records training kept.
     config = TrainConfig(curvatures=[0.0, -1.0, 1.0], iterations=2, rollouts_per_iteration=3)
     config.episode.simulation_duration = 1.0
-    training = Training(config, initial_mlr(config, GaitFigures.of(load_network())), state)
+    training = Training(config, initial_mlr(config, gait_figures(config)), state)
     assert training.best_mlr() == mlr
     assert main(["walk", "--policy", str(out / "policy.yaml"), "--duration", "0.3",
                  "--path", "arc", "--radius", "1.0"]) == 0
@@ -68,13 +79,104 @@ def test_the_knots_train_apart_on_their_curvatures():
     # The κ = 0 knot never learns its turn; a knot trained on both signs walks every
     # candidate on both.
     config = TrainConfig(curvatures=[0.0, 1.0, -1.0], rollouts_per_iteration=4).validate()
-    training = Training(config, initial_mlr(config, GaitFigures.of(load_network())))
+    training = Training(config, initial_mlr(config, gait_figures(config)))
     assert NAMES.index("turn") not in training.entries[0]
     assert NAMES.index("turn") in training.entries[2]
     episodes = training.episodes()
-    assert [(c, kappa) for knot, c, kappa, _ in episodes if knot == 2] == \
+    assert [(c, kappa) for cell, c, kappa, _ in episodes if cell.knot == 2] == \
         [(0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0), (2, 1.0), (2, -1.0), (3, 1.0), (3, -1.0)]
-    assert {knot for knot, *_ in episodes} == {0, 2}  # untrained knots walk no rollout
+    assert {cell.knot for cell, *_ in episodes} == {0, 2}  # untrained knots walk no rollout
+
+
+def _over_speeds(**fields) -> TrainConfig:
+    return TrainConfig(**{"curvatures": [0.0, 1.0, -1.0], "speeds": [0.12, 0.2],
+                          "rollouts_per_iteration": 3, **fields}).validate()
+
+
+def test_a_cells_candidates_are_walked_at_its_speed_on_its_knot_alone():
+    # Each cell's candidates must change its own knot of the speed-major grid and be walked
+    # where the MLR reads that knot: a row index taken curvature-major, or the learner of
+    # one speed writing into another's row, would walk the initial policy instead.
+    config = _over_speeds()
+    assert config.episode.gaits == ["slow", "default", "fast"]  # several speeds: the gaits
+    init = initial_mlr(config, gait_figures(config))
+    assert {0.12, 0.2} <= set(init.speeds) and init.gaits.networks == config.episode.gaits
+    training = Training(config, init)
+    assert [c.key for c in training.cells] == ["0.0@0.12", "1.0@0.12", "0.0@0.2", "1.0@0.2"]
+    walked = set()
+    for cell, _, kappa, episode in training.episodes():
+        changed = {int(j) for j in np.flatnonzero(np.any(episode.mlr.matrix() != init.matrix(),
+                                                         axis=1))}
+        assert changed <= {cell.index}, cell
+        walked |= changed
+        assert episode.path.speed == cell.speed
+        policy = episode.mlr.matrix()[cell.index]
+        if kappa < 0:
+            policy[NAMES.index("turn")] *= -1
+        assert episode.mlr.policy_vector(kappa, cell.speed) == pytest.approx(policy)
+    assert walked == {c.index for c in training.cells}
+
+
+def test_a_one_speed_init_stands_at_every_speed():
+    # A policy.yaml from train before speeds, as init of a training over speeds: its row
+    # is broadcast over the grid's speed rows (not refused, nor read as the slowest row
+    # alone with the hand map above it).
+    config = _over_speeds(init=str(DATA / "policy.yaml"))
+    old = load_yaml_typed(DATA / "policy.yaml", MlrParams).validate()
+    init = initial_mlr(config, gait_figures(config))
+    assert init.rows == len(init.speeds) > 1 and init.gaits.networks == config.episode.gaits
+    for kappa in (0.0, 0.7, -1.0):
+        for speed in (0.05, 0.12, 0.17, 0.3):
+            assert init.policy_vector(kappa, speed) == pytest.approx(
+                old.policy_vector(kappa, speed), abs=1e-12)
+    # One speed, one gait: the file is the init as it is.
+    one = _over_speeds(speeds=[0.2], init=str(DATA / "policy.yaml"))
+    assert initial_mlr(one, gait_figures(one)) == old
+
+
+def test_a_checkpoint_of_train_before_speeds_is_refused_and_nothing_changes(tmp_path, capsys):
+    run = tmp_path / "run"
+    shutil.copytree(DATA, run)
+    before = _tree(run)
+    assert main(["train", "--curvatures", "0,1", "--iterations", "2",
+                 "--rollouts-per-iteration", "3", "--episode-s", "1.0", "--out", str(run),
+                 "--resume"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "belongs to another training configuration" in err
+    assert _tree(run) == before
+
+
+@pytest.mark.slow
+def test_training_over_speeds_trains_each_cell(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["train", "--speeds", "0.12,0.2", "--curvatures", "0", "--learner", "cmaes",
+                 "--iterations", "2", "--rollouts-per-iteration", "2", "--episode-s", "2",
+                 "--out", str(out), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert set(summary["cells"]) == {"0.0@0.12", "0.0@0.2"} and summary["rollouts"] == 8
+    state = yaml.safe_load((out / "checkpoint.yaml").read_text())
+    assert sorted(state["learners"]) == ["0.0@0.12", "0.0@0.2"]
+    assert sorted(r["commanded_speed"] for r in state["records"]) == [0.12] * 4 + [0.2] * 4
+    for which in ("initial", "held_out_initial", "held_out_final"):
+        assert set(state["evaluations"][which]) == {"0.0@0.12", "0.0@0.2"}, which
+    config = TrainConfig(curvatures=[0.0], speeds=[0.12, 0.2], learner="cmaes", iterations=2,
+                         rollouts_per_iteration=2)
+    config.episode.simulation_duration = 2.0
+    init = initial_mlr(config.validate(), gait_figures(config))
+    training = Training(config, init, state)
+    trained = load_yaml_typed(out / "policy.yaml", MlrParams).validate()
+    assert trained == training.best_mlr() and trained.grid() == init.grid()
+    # Each cell's knot is its best candidate or its initial policy; every other knot is the
+    # initial one.
+    cells = {c.index: c for c in training.cells}
+    for j, (a, b) in enumerate(zip(trained.matrix(), init.matrix(), strict=True)):
+        if j not in cells:
+            assert list(a) == list(b), j
+            continue
+        best = max(training.candidates(cells[j]), key=lambda c: c["objective"])
+        assert list(a) == list(b) or list(a[training.entries[0]]) == best["entries"]
+    assert main(["walk", "--policy", str(out / "policy.yaml"), "--speed", "0.15",
+                 "--duration", "0.3"]) == 0
 
 
 def _result(total):
@@ -85,18 +187,17 @@ def _result(total):
 def test_the_trained_mlr_keeps_a_knots_initial_policy_unless_a_candidate_beat_it():
     config = TrainConfig(curvatures=[0.0, 1.0, -1.0], learner="cmaes",
                          rollouts_per_iteration=2).validate()
-    init = initial_mlr(config, GaitFigures.of(load_network()))
+    init = initial_mlr(config, gait_figures(config))
     training = Training(config, init)
-    training.evaluations["initial"] = {"0.0": terms(_result(0.6), 0.5),
-                                       "1.0": terms(_result(0.6), 0.5),
-                                       "-1.0": terms(_result(0.7), 0.5)}  # knot 1: 0.65
+    training.evaluations["initial"] = {"0.0@0.2": terms(_result(0.6), 0.5),
+                                       "1.0@0.2": terms(_result(0.6), 0.5),
+                                       "-1.0@0.2": terms(_result(0.7), 0.5)}  # knot 1: 0.65
     episodes = training.episodes()
     # Knot 0's first candidate beats 0.6; on knot 1 one candidate is 0.8 on +1 but 0.4 on −1.
     totals = {(0, 0): 0.62, (0, 1): 0.5, (2, 0): 0.8, (2, 1): 0.55}
     signs = {1.0: 0.0, -1.0: -0.4}
-    training.tell(episodes, [_result(totals[(k, c)] + (signs[kappa] if c == 0 and k == 2
-                                                       else 0.0))
-                             for k, c, kappa, _ in episodes])
+    training.tell(episodes, [_result(totals[(cell.knot, c)] + (
+        signs[kappa] if c == 0 and cell.knot == 2 else 0.0)) for cell, c, kappa, _ in episodes])
     trained = training.best_mlr().matrix()
     chosen = {k: [r for r in training.records if r["knot"] == training.knots[k]]
               for k in (0, 2)}
@@ -163,9 +264,23 @@ def test_another_configuration_or_a_used_dir_is_refused_and_nothing_changes(tmp_
     # On main: "a rollout worker could not build the walking diagram".
     (["--timeout", "1e-9"], "rollout timeout 1e-09 s is outside 1–86400 s"),
     (["--timeout", "1e300"], "rollout timeout 1e+300 s is outside 1–86400 s"),
-    # Not built yet: the rollouts would walk one CPG and drop the gaits without a word.
-    (["--scenario-text", "{episode: {gaits: [slow, default]}}"],
-     "training over basic gaits (episode.gaits) is not built yet"),
+    (["--speeds", "0.2,0.12"], "training speeds must increase strictly, got [0.2, 0.12]"),
+    (["--speeds", "0.12,0.12"], "training speeds must increase strictly"),
+    (["--speeds", "0.1,nan"], "training speed (m/s) must be finite, got nan"),
+    (["--speeds", "0,0.2"], "training speed (m/s) must be > 0, got 0"),
+    (["--speed", "-0.1"], "training speed (m/s) must be > 0, got -0.1"),
+    (["--speed", "0.1", "--speeds", "0.1,0.2"], "give --speed V or --speeds V,V,..., not both"),
+    # Checked on the gaits' figures, before any rollout: their fastest walks 0.303 m/s.
+    (["--speeds", "0.2,0.4"], "speed 0.4 m/s is above what the MLR's gaits reach: 0.303 m/s "
+                              "(fast)"),
+    # The hand grid keeps the fast gait off 0.5 m arcs: a cell there would never be walked.
+    (["--speeds", "0.1,0.2", "--curvatures", "0,-2"], "speed 0.2 m/s on the curvature -2 1/m "
+                                                      "is above the MLR's limit there, 0.153 "
+                                                      "m/s"),
+    (["--speeds", "0.1,0.2", "--scenario-text", "{episode: {cpg_network: fast}}"],
+     "not one CPG (episode.cpg_network: fast)"),
+    (["--speeds", "0.1,0.2", "--scenario-text", "{episode: {gaits: [fast, slow]}}"],
+     "gaits must go from slow to fast"),
 ])
 def test_bad_input_is_one_line_exit_2(tmp_path, capsys, monkeypatch, args, message):
     # Refused before any work: no rollout worker is started (they build walking diagrams).
@@ -200,10 +315,10 @@ def test_ray_runs_the_rollouts_the_local_pool_runs():
 
     config = TrainConfig(episode=TrainConfig().episode).validate()
     config.episode.simulation_duration = 1.0
-    gait = GaitFigures.of(load_network())
-    mlr = initial_mlr(config, gait)
+    figs = gait_figures(config)
+    mlr = initial_mlr(config, figs)
     # R = 0.8 m and 1.25 m: knots the default MLR lacks (on main every such rollout failed).
-    other = initial_mlr(TrainConfig(curvatures=[0.0, 0.8, 1.25]).validate(), gait)
+    other = initial_mlr(TrainConfig(curvatures=[0.0, 0.8, 1.25]).validate(), figs)
     episodes = [Episode(mlr, path_of(k, 0.2)) for k in (0.0, 1.0, -1.0)] + [
         Episode(other, path_of(k, 0.2)) for k in (0.8, -1.25)]
     with LocalExecutor(config.episode, 1, DEFAULT_TIMEOUT_S) as local:
@@ -250,9 +365,9 @@ def _small_config() -> TrainConfig:
 
 
 class _Scripted(LocalExecutor):
-    """A pool of one worker that, from its `first`-th run on, is stopped by Ctrl-C (`stop`) or
-    has every rollout fail (the solver diverging, say); `checkpoints` holds the checkpoint's
-    bytes as they were at that run."""
+    """A pool of one worker that, from its `first`-th run on (runs 1 and 2 are the initial
+    MLR's evaluations), is stopped by Ctrl-C (`stop`) or has every rollout fail (the solver
+    diverging, say); `checkpoints` holds the checkpoint's bytes as they were at that run."""
 
     def __init__(self, first: int, stop: bool, out: Path | None = None):
         super().__init__(_small_config().episode, 1, DEFAULT_TIMEOUT_S)
@@ -278,7 +393,7 @@ def stopped_run(tmp_path_factory):
     """`train --iterations 3 --rollouts-per-iteration 3 --episode-s 0.5`, stopped in its
     second iteration (its checkpoint holds iteration 0: 9 records over knots 0, 0.5, 1)."""
     out = tmp_path_factory.mktemp("stopped") / "run"
-    with pytest.raises(KeyboardInterrupt), _Scripted(first=3, stop=True) as executor:
+    with pytest.raises(KeyboardInterrupt), _Scripted(first=4, stop=True) as executor:
         train(_small_config(), out, executor=executor)
     state = yaml.safe_load((out / "checkpoint.yaml").read_text())
     assert state["iteration"] == 1 and len(state["records"]) == 9
@@ -307,6 +422,10 @@ def _hello(state):
     state["records"][0]["objective"] = "hello"
 
 
+def _other_speed(state):
+    state["records"][0]["commanded_speed"] = 0.3
+
+
 def _records_out_of_order(state):
     state["records"][0], state["records"][1] = state["records"][1], state["records"][0]
 
@@ -325,7 +444,9 @@ def _records_out_of_order(state):
     (lambda t: t.replace("objective: ", "objective: hello #", 1), "does not match"),
     (lambda t: _resigned(t, _hello), "record 0: objective is 'hello'"),
     (lambda t: _resigned(t, _records_out_of_order), "is where iteration 0, knot 0.0, "
-                                                    "candidate 0"),
+                                                    "speed 0.2, candidate 0"),
+    (lambda t: _resigned(t, _other_speed), "speed 0.3, candidate 0, curvature 0.0 is where "
+                                           "iteration 0, knot 0.0, speed 0.2"),
     (lambda t: "", "is empty"),
 ])
 def test_a_damaged_checkpoint_is_refused_in_one_line_and_nothing_changes(
@@ -372,7 +493,7 @@ def test_a_run_whose_iteration_all_failed_stops_and_writes_nothing(tmp_path):
     out = tmp_path / "run"
     with pytest.raises(RunError, match=r"every rollout of iteration 0 failed \(RuntimeError: "
                                        r"SAP did not converge\); the run stops, nothing was "
-                                       "written"), _Scripted(first=2, stop=False) as executor:
+                                       "written"), _Scripted(first=3, stop=False) as executor:
         train(_small_config(), out, executor=executor)
     assert not out.exists()  # no policy.yaml, no checkpoint: no folder
 
@@ -382,7 +503,7 @@ def test_a_run_that_fails_later_keeps_the_checkpoint_it_had(tmp_path):
 
     out = tmp_path / "run"
     with pytest.raises(RunError, match="iteration 1 failed.*keeps the checkpoint of iteration "
-                                       "0"), _Scripted(first=3, stop=False, out=out) as executor:
+                                       "0"), _Scripted(first=4, stop=False, out=out) as executor:
         train(_small_config(), out, executor=executor)
     assert executor.checkpoint is not None
     assert (out / "checkpoint.yaml").read_bytes() == executor.checkpoint
@@ -396,8 +517,8 @@ def test_a_failed_run_exits_non_zero_with_the_reason(tmp_path, capsys, monkeypat
     assert main(["train", *SMALL, "--out", str(tmp_path / "run"), "--json"]) == 1
     out, err = capsys.readouterr()
     assert out == "" and len(err.strip().splitlines()) == 1, err
-    assert "the initial MLR's evaluation walk on the curvature 0 1/m failed twice (no " \
-           "answer within 300 s)" in err
+    assert "the initial MLR's 0.5 s evaluation walk on the curvature 0 1/m at 0.2 m/s failed " \
+           "twice (no answer within 300 s)" in err
     assert not (tmp_path / "run").exists()
 
 
@@ -410,7 +531,7 @@ def test_knots_that_are_not_the_defaults_train(tmp_path, capsys):
                  "--json"]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     payoffs = [summary["payoff_initial"], summary["payoff_final"]] + [
-        t[key] for k in summary["curvatures"].values() for t in k.values()
+        t[key] for k in summary["cells"].values() for t in k.values()
         for key in ("objective", "total", "smoothness", "precision", "speed")]
     assert all(isinstance(p, float) and math.isfinite(p) for p in payoffs), summary
     state = yaml.safe_load((out / "checkpoint.yaml").read_text())

@@ -145,7 +145,7 @@ def test_train_flags_write_the_training_and_its_rollouts():
             "2", "--rollouts-per-iteration", "3", "--episode-s", "2", "--learn",
             "turn, heading_gain", "--init", "straight", "--seed", "5", "--slope-deg", "1",
             "--push-ns", "0.5", "--push-dir", "right", "--terrain", "rough"]
-    text = ("{curvatures: [0.0, -1.0], speed: 0.15, learner: cmaes, iterations: 2, "
+    text = ("{curvatures: [0.0, -1.0], speeds: [0.15], learner: cmaes, iterations: 2, "
             "rollouts_per_iteration: 3, learned: [turn, heading_gain], init: straight, "
             "seed: 5, episode: {simulation_duration: 2.0, world: {slope_deg: 1.0, terrain: "
             "{kind: rough, seed: 5}}, push: {impulse_Ns: 0.5, direction_deg: 270.0}, "

@@ -19,11 +19,21 @@ STATE_KEYS = ("config_digest", "config", "iteration", "learners", "records", "ev
               "wall_s")
 TERM_KEYS = ("objective", "total", "smoothness", "precision", "speed", "velocity_penalty",
              "max_velocity_ratio")
-RECORD_KEYS = ("iteration", "knot", "candidate", "curvature", "entries", *TERM_KEYS, "fell",
-               "error")
+# A record's commanded_speed is its cell's (m/s); its speed, the payoff's speed term.
+RECORD_KEYS = ("iteration", "knot", "candidate", "curvature", "commanded_speed", "entries",
+               *TERM_KEYS, "fell", "error")
+# The evaluations (drake_cpg.apps.train): the initial MLR on the rollouts' walks and on the
+# held-out ones from the start, the trained MLR on the held-out ones once training is done.
+STARTED, DONE = ("initial", "held_out_initial"), ("held_out_final",)
 # A checkpoint's size cap: its configuration and evaluations, and per rollout a record and a
 # learner's candidate (under 1 kB each in practice).
 CHECKPOINT_BYTES, ROLLOUT_BYTES = 1 << 16, 1 << 11
+
+
+def walk_key(kappa: float, speed: float) -> str:
+    """The key of a cell (its |κ|) or an evaluation walk (its κ) at a speed: "κ@v", every
+    float in full (e.g. "0.5@0.2")."""
+    return f"{float(kappa)}@{float(speed)}"
 
 
 def _number(value) -> bool:
@@ -43,17 +53,18 @@ def _check_terms(where: str, row: dict, failed: bool) -> None:
     raise InputError(f"{where}: fell {row['fell']!r} and error {row['error']!r} disagree")
 
 
-def check_state_types(state, training_knots: list[str]) -> None:
-    """What Training needs to be built from `state`: its keys and their kinds."""
+def check_state_types(state, cell_keys: list[str]) -> None:
+    """What Training needs to be built from `state` (for the trained cells `cell_keys`, "κ@v"):
+    its keys and their kinds."""
     if not isinstance(state, dict) or set(state) != set(STATE_KEYS):
         found = sorted(state) if isinstance(state, dict) else type(state).__name__
         raise InputError(f"a checkpoint has the keys {', '.join(STATE_KEYS)}; this one has "
                          f"{found}")
     learners = state["learners"]
-    if not isinstance(learners, dict) or sorted(learners) != sorted(training_knots):
-        raise InputError(f"it has learners for the knots "
+    if not isinstance(learners, dict) or sorted(learners) != sorted(cell_keys):
+        raise InputError(f"it has learners for the cells "
                          f"{sorted(learners) if isinstance(learners, dict) else learners!r}; "
-                         f"this training has {sorted(training_knots)}")
+                         f"this training has {sorted(cell_keys)}")
     if not isinstance(state["records"], list) or not all(isinstance(r, dict) and
                                                          set(r) == set(RECORD_KEYS)
                                                          for r in state["records"]):
@@ -73,42 +84,45 @@ def check_state(state: dict, training) -> None:
     if state["iteration"] != n or any(lr.iteration != n for lr in training.learners.values()):
         raise InputError(f"its iteration {state['iteration']!r} and its learners' "
                          f"{sorted({lr.iteration for lr in training.learners.values()})} differ")
-    layout = [(it, training.knots[i], c, kappa) for it in range(n) for i in training.trained
-              for c in range(config.rollouts_per_iteration) for kappa in training.curvatures[i]]
+    layout = [(it, cell, c, kappa) for it in range(n) for cell in training.cells
+              for c in range(config.rollouts_per_iteration)
+              for kappa in training.curvatures[cell.knot]]
     records = state["records"]
     if len(records) != len(layout):
         raise InputError(f"{n} iterations done, of {len(layout) // max(n, 1)} rollouts "
                          f"each, make {len(layout)} records; it has {len(records)}")
-    told = {i: learner.to_state()["history"] for i, learner in training.learners.items()}
+    told = {cell: learner.to_state()["history"] for cell, learner in training.learners.items()}
     objectives = {}
-    for index, (r, (it, knot, c, kappa)) in enumerate(zip(records, layout, strict=True)):
+    for index, (r, (it, cell, c, kappa)) in enumerate(zip(records, layout, strict=True)):
         where = f"record {index}"
-        if (r["iteration"], r["knot"], r["candidate"], r["curvature"]) != (it, knot, c, kappa):
+        if (r["iteration"], r["knot"], r["commanded_speed"], r["candidate"],
+                r["curvature"]) != (it, cell.curvature, cell.speed, c, kappa):
             raise InputError(f"a record of iteration {r['iteration']!r}, knot {r['knot']!r}, "
-                             f"candidate {r['candidate']!r}, curvature {r['curvature']!r} is "
-                             f"where iteration {it}, knot {knot}, candidate {c}, curvature "
+                             f"speed {r['commanded_speed']!r}, candidate {r['candidate']!r}, "
+                             f"curvature "
+                             f"{r['curvature']!r} is where iteration {it}, knot "
+                             f"{cell.curvature}, speed {cell.speed}, candidate {c}, curvature "
                              f"{kappa} belongs")
-        i = training.knots.index(knot)
-        if r["entries"] != told[i][it]["candidates"][c]:
+        if r["entries"] != told[cell][it]["candidates"][c]:
             raise InputError(f"{where}: its entries are not the candidate its learner asked")
         _check_terms(where, r, failed=isinstance(r["error"], str))
-        objectives.setdefault((i, it, c), []).append(r["objective"])
-    for (i, it, c), values in objectives.items():
-        payoff, recorded = float(np.mean(values)), told[i][it]["payoffs"][c]
+        objectives.setdefault((cell, it, c), []).append(r["objective"])
+    for (cell, it, c), values in objectives.items():
+        payoff, recorded = float(np.mean(values)), told[cell][it]["payoffs"][c]
         if not (payoff == recorded or math.isnan(payoff) and math.isnan(recorded)):
-            raise InputError(f"knot {training.knots[i]}'s learner was told {recorded!r} for "
-                             f"candidate {c} of iteration {it}; its records give {payoff!r}")
+            raise InputError(f"cell {cell.key}'s learner was told {recorded!r} for candidate "
+                             f"{c} of iteration {it}; its records give {payoff!r}")
     evaluations = state["evaluations"]
-    expected = {"initial"} | ({"final"} if "final" in evaluations and
-                              n == config.iterations else set())
+    expected = set(STARTED) | (set(DONE) if DONE[0] in evaluations and
+                               n == config.iterations else set())
     if set(evaluations) != expected:
         raise InputError(f"its evaluations are {sorted(evaluations)}, not {sorted(expected)}")
-    walked = {str(k) for k in config.curvatures}
+    walked = {walk_key(k, v) for k, v in config.walks()}
     for which, evaluation in evaluations.items():
         if not isinstance(evaluation, dict) or set(evaluation) != walked or not all(
                 isinstance(t, dict) and set(t) == set(TERM_KEYS) | {"fell", "error"}
                 for t in evaluation.values()):
-            raise InputError(f"its {which} evaluation must hold the terms of the curvatures "
+            raise InputError(f"its {which} evaluation must hold the terms of the walks "
                              f"{', '.join(sorted(walked))}")
         for k, t in evaluation.items():
             _check_terms(f"{which} evaluation on {k}", t, failed=False)

@@ -29,7 +29,6 @@ from multiprocessing.connection import wait
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 
 from drake_cpg.apps.walk import MakeWalkingDiagram, WalkScenario, walk_summary
-from drake_cpg.cpg.network import LcpgnnSet
 from drake_cpg.cpg.persistence import load_network
 from drake_cpg.cpg.policy import Policy
 from drake_cpg.errors import InputError, Interrupted, RunError
@@ -46,47 +45,65 @@ _FORK = get_context("fork")
 
 @dataclass
 class Episode:
-    """One rollout: the MLR's parameters and the path they are walked on."""
+    """One rollout: the MLR's parameters and the path they are walked on, for the runner's
+    scenario's duration or `duration_s` (s)."""
 
     mlr: MlrParams
     path: PathSpec
+    duration_s: float | None = None
 
 
 class WalkRunner:
     """Walking diagrams and Simulators, built once each; `run` walks one episode on them.
 
-    The MLR's knot policies are a parameter of a built diagram, its knot curvatures are not:
-    a runner builds one diagram per knot set, the scenario's at once, another on the first
-    episode that needs it."""
+    The MLR's knot policies are a parameter of a built diagram; its grid (knot curvatures and
+    speeds, speed limits), its gaits and the CPG networks they run are not: a runner builds
+    one diagram per such structure, the scenario's at once, another on the first episode that
+    needs it."""
 
-    def __init__(self, scenario: WalkScenario, net: LcpgnnSet | None = None):
+    def __init__(self, scenario: WalkScenario):
         start = time.perf_counter()
         scenario.validate()
         self.scenario = scenario
-        self._net = net or load_network(scenario.cpg_network)
-        self.gait = GaitFigures.of(self._net)
-        self._diagrams = {}  # knot curvatures -> (built, simulator, default context)
+        self._figures: dict[str, GaitFigures] = {}  # network name -> its figures
+        self._diagrams = {}  # structure (_key) -> (built, simulator, default context)
         self._diagram(scenario)
         # What a rebuild per rollout would cost (the CPG's kernels compiled already).
         self.build_s = time.perf_counter() - start
 
+    def figures(self, scenario: WalkScenario) -> list[GaitFigures]:
+        """The figures of the networks `scenario` runs, each set loaded once."""
+        for name in scenario.networks():
+            if name not in self._figures:
+                self._figures[name] = GaitFigures.of(load_network(name))
+        return [self._figures[name] for name in scenario.networks()]
+
+    def _key(self, scenario: WalkScenario) -> tuple[tuple[str, ...], str]:
+        """What a diagram built for `scenario` holds fixed: its networks and its MLR's grid
+        (exact: repr writes every float in full)."""
+        grid = scenario.mlr_params(self.figures(scenario)).grid()
+        return tuple(scenario.networks()), repr(grid)
+
     def _diagram(self, scenario: WalkScenario):
-        knots = tuple(scenario.mlr_params([self.gait]).curvatures)
-        if knots not in self._diagrams:
-            built = MakeWalkingDiagram(scenario, net=self._net)
+        key = self._key(scenario)
+        if key not in self._diagrams:
+            built = MakeWalkingDiagram(scenario)
             skip_witness_lookups()
             simulator = Simulator(built.diagram)
             ApplySimulatorConfig(fixed_step_config(scenario.simulator,
                                                    scenario.world.plant.time_step), simulator)
-            self._diagrams[knots] = (built, simulator, built.diagram.CreateDefaultContext())
-        return self._diagrams[knots]
+            self._diagrams[key] = (built, simulator, built.diagram.CreateDefaultContext())
+        return self._diagrams[key]
 
     def run(self, episode: Episode) -> dict:
         """The episode's walk summary (apps.walk.walk_summary), plus `reset_s`: the wall time
         spent preparing the context."""
         start = time.perf_counter()
+        # The episode's MLR names its gaits (mlr.gaits), in place of the scenario's.
+        duration = episode.duration_s or self.scenario.simulation_duration
         scenario = dataclasses.replace(self.scenario, path=episode.path, mlr=episode.mlr,
-                                       policy=Policy(), use_default_turn=True)
+                                       policy=Policy(), use_default_turn=True, gaits=[],
+                                       simulation_duration=duration)
         scenario.validate()
         built, simulator, defaults = self._diagram(scenario)
         context = simulator.get_mutable_context()

@@ -1,12 +1,16 @@
 """Training the MLR: policy-gradient (or CMA-ES) learning of the knot policies from walking
 rollouts, checkpointed after every iteration so that a killed run resumes exactly.
 
-At a knot curvature the MLR's policy is that knot's policy alone (drake_cpg.mlr.system), so the
-problem splits by knot: each knot with training curvatures has its own learner over the
-learned entries of its policy (`learned`; the κ = 0 knot never learns `turn`, a straight path
-being its own mirror), and each candidate is walked on every curvature of its knot (both signs
-of one radius: the MLR mirrors right turns); its payoff is the mean. The trained MLR takes per
-knot the best of the initial policy and every candidate walked, all scored alike.
+At a knot of its grid (a curvature |κ_i| at a speed v_j) the MLR's policy is that knot's policy
+alone (drake_cpg.mlr.system), so the problem splits by cell: each (|κ_i|, v_j) with training
+curvatures and a training speed has its own learner over the learned entries of its policy
+(`learned`; the κ = 0 knots never learn `turn`, a straight path being its own mirror), and each
+candidate is walked at v_j on every curvature of its knot (both signs of one radius: the MLR
+mirrors right turns); its payoff is the mean. The trained MLR takes per cell the best of the
+initial policy and every candidate walked, all scored alike on the training walks. Training
+over more than one speed runs the basic gaits (episode.gaits, by default slow, default and
+fast): the grid is the hand-designed one over them (drake_cpg.mlr.system.default_grid) with a
+speed row at each training speed.
 
 A rollout's objective is its payoff's total (drake_cpg.mlr.payoff, the PayoffConfig defaults)
 minus the velocity penalty c·max(0, max_velocity_ratio − 1): the motors cannot follow faster
@@ -15,18 +19,25 @@ reported term. A rollout that failed twice scores NaN (the learners' failure pay
 stops (RunError) when every rollout of an iteration failed, or an evaluation walk did: it
 writes nothing more, and DIR keeps the checkpoint it had.
 
+What a run reports is measured on held-out walks: the initial and the trained MLR walked on
+every training curvature and speed for HELD_OUT_FACTOR × the rollouts' duration (the walk
+command's default 20 s at the default 10 s rollouts). The trained MLR's candidates were picked
+on the rollouts, which are deterministic: walked again on them, it would score the maximum that
+picked it, not what a user's walk gets.
+
 DIR is a folder `train` made (drake_cpg.io.OutputFolder: an empty or new one, locked while the
 run lasts). It holds, written atomically after every iteration:
 - checkpoint.yaml: the configuration and its hash, every learner's state as data (its seed and
   every told batch, replayed exactly on resume), the rollouts' records, wall time, and a last
   line with the SHA-256 of the rest; it is checked whole (`load_training`, through
   drake_cpg.apps.checkpoint) before a resume;
-- policy.yaml: the best MLR so far (per knot the best candidate seen), an MlrParams file;
+- policy.yaml: the best MLR so far (per cell the best candidate seen), an MlrParams file;
 - learning_curve.png: per iteration, the mean objective and each payoff term vs rollouts.
 """
 
 # No `from __future__ import annotations`: TrainConfig is loaded by yaml_load_typed.
 
+import dataclasses
 import hashlib
 import math
 import time
@@ -37,6 +48,7 @@ import numpy as np
 import yaml
 
 from drake_cpg.apps import checkpoint
+from drake_cpg.apps.checkpoint import walk_key
 from drake_cpg.apps.rollouts import DEFAULT_TIMEOUT_S, FAILED, Episode, Executor, LocalExecutor
 from drake_cpg.apps.walk import WalkScenario
 from drake_cpg.cpg.persistence import load_network
@@ -53,7 +65,16 @@ from drake_cpg.io import (
 )
 from drake_cpg.mlr.learners import Learner, learner_options, make_learner
 from drake_cpg.mlr.mapping import GaitFigures
-from drake_cpg.mlr.system import KNOTS, MAX_CURVATURE, SEARCH_BOX, MlrParams, default_knots
+from drake_cpg.mlr.system import (
+    KNOTS,
+    MAX_CURVATURE,
+    SEARCH_BOX,
+    MlrParams,
+    check_reach,
+    default_grid,
+    default_knots,
+    hand_speed_limits,
+)
 from drake_cpg.sim.runtime import progress_bar
 
 CHECKPOINT, POLICY, CURVE = "checkpoint.yaml", "policy.yaml", "learning_curve.png"
@@ -61,6 +82,10 @@ TERMS = ("total", "smoothness", "precision", "speed", "velocity_penalty")
 # Learned by default, chosen by measurement (docs/mlr.md): the entries the payoff responds to.
 LEARNED = ("turn", "heading_gain", "step_amplitude", "frequency_scale", "lateral_sway",
            "torso_pitch")
+# The basic gaits a training over more than one speed runs when its episode names none.
+GAITS = ("slow", "default", "fast")
+# The held-out walks that report a run: this many times the rollouts' duration (module doc).
+HELD_OUT_FACTOR = 2.0
 # The cost guard: a 10 s rollout takes about 4 s on one core (docs/benchmarks.md), so this is
 # some five days on one core, or eight hours on sixteen.
 MAX_ROLLOUTS = 100_000
@@ -81,10 +106,13 @@ class TrainConfig:
 
     # Path curvatures trained on (1/m, + left): each a straight line (0) or an arc of 1/|κ|.
     curvatures: list[float] = field(default_factory=lambda: [0.0, 0.5, 1.0])
-    speed: float = 0.2  # commanded speed along the path (m/s): the payoff's speed reference
+    # Commanded speeds trained at (m/s, strictly increasing), each a row of the grid and its
+    # rollouts' speed reference. More than one trains over the basic gaits: an episode that
+    # names no gaits (episode.gaits) and no CPG (episode.cpg_network) gets slow, default, fast.
+    speeds: list[float] = field(default_factory=lambda: [0.2])
     learner: str = "pg"  # "pg" (Kohl & Stone, the default) or "cmaes"
-    iterations: int = 10  # learner iterations (each knot's K candidates walked)
-    rollouts_per_iteration: int = 8  # candidates per knot and iteration (K)
+    iterations: int = 10  # learner iterations (each cell's K candidates walked)
+    rollouts_per_iteration: int = 8  # candidates per cell and iteration (K)
     learned: list[str] = field(default_factory=lambda: list(LEARNED))  # policy entries
     # Options of the learner (drake_cpg.mlr.learners: PgOptions, CmaesOptions) besides its
     # rollouts, which rollouts_per_iteration sets; e.g. {step: 0.2}.
@@ -107,7 +135,12 @@ class TrainConfig:
                 raise InputError(f"curvature {k:g} 1/m is tighter than the CPG can turn "
                                  f"(|κ| <= {MAX_CURVATURE:g}, radius >= "
                                  f"{1 / MAX_CURVATURE:g} m)")
-        require_finite("speed", self.speed, positive=True, hi=2.0)
+        if not self.speeds:
+            raise InputError("give at least one training speed")
+        for v in self.speeds:
+            require_finite("training speed (m/s)", v, positive=True, hi=2.0)
+        if any(b <= a for a, b in zip(self.speeds, self.speeds[1:], strict=False)):
+            raise InputError(f"training speeds must increase strictly, got {self.speeds}")
         if "rollouts" in self.learner_options:
             raise InputError("set the learner's rollouts with rollouts_per_iteration")
         require_int("iterations", self.iterations, lo=1)
@@ -115,7 +148,8 @@ class TrainConfig:
         if self.rollouts() > MAX_ROLLOUTS:
             raise InputError(
                 f"{self.iterations} iterations × {self.rollouts_per_iteration} rollouts × "
-                f"{len(self.curvatures)} curvatures, with the evaluation walks, are "
+                f"{len(self.curvatures)} curvatures × {len(self.speeds)} speeds, with the "
+                f"evaluation walks, are "
                 f"{self.rollouts():,} rollouts, more than the {MAX_ROLLOUTS:,} a run may take "
                 "(about 4 s of one core each)")
         learner_options(self.learner, {**self.learner_options,
@@ -129,19 +163,31 @@ class TrainConfig:
                              f"{self.init!r} is none")
         require_finite("velocity penalty", self.velocity_penalty, nonnegative=True)
         require_int("seed", self.seed)
+        if len(self.speeds) > 1 and not self.episode.gaits:
+            if self.episode.cpg_network:
+                raise InputError(f"training over {len(self.speeds)} speeds runs the basic "
+                                 f"gaits (episode.gaits), not one CPG (episode.cpg_network: "
+                                 f"{self.episode.cpg_network})")
+            # Here, not in train(): the executors build their diagrams from the episode.
+            self.episode.gaits = list(GAITS)
         self.episode.validate()
-        if self.episode.gaits:
-            raise InputError("train learns the MLR of one CPG (episode.cpg_network); training "
-                             "over basic gaits (episode.gaits) is not built yet")
         return self
 
     def rollouts(self) -> int:
-        """Rollouts of the whole run: every iteration's, and the two evaluations."""
-        return (self.iterations * self.rollouts_per_iteration + 2) * len(self.curvatures)
+        """Rollouts of the whole run: every iteration's, and the three evaluations (the
+        initial MLR on the training walks and on the held-out ones, the trained MLR on the
+        held-out ones)."""
+        return ((self.iterations * self.rollouts_per_iteration + 3) * len(self.curvatures)
+                * len(self.speeds))
 
     def knots(self) -> list[float]:
         """The trained MLR's knot curvatures: the default ones and every |training κ|."""
         return sorted(set(KNOTS) | {abs(float(k)) for k in self.curvatures})
+
+    def walks(self) -> list[tuple[float, float]]:
+        """(curvature, speed) of every evaluation walk: each training curvature at each
+        training speed, speed-major."""
+        return [(float(k), float(v)) for v in self.speeds for k in self.curvatures]
 
     def dump(self) -> str:
         from pydrake.common.yaml import yaml_dump_typed
@@ -166,17 +212,52 @@ def _plain(value):
     return value
 
 
-def initial_mlr(config: TrainConfig, gait: GaitFigures) -> MlrParams:
+def gait_figures(config: TrainConfig) -> list[GaitFigures]:
+    """The figures of the CPG networks the rollouts run (config.episode.networks())."""
+    return [GaitFigures.of(load_network(n)) for n in config.episode.networks()]
+
+
+def initial_mlr(config: TrainConfig, figs: list[GaitFigures]) -> MlrParams:
+    """The MLR training starts from (TrainConfig.init) on the grid training needs: the knot
+    curvatures of config.knots() and, over basic gaits (`figs`, slow to fast), the
+    hand-designed grid's speed knots and every training speed. An init file must have that
+    grid, or be of one speed row (what `train` wrote before speeds): its row then stands at
+    every speed."""
+    curvatures = config.knots()
+    if len(figs) == 1:
+        grid = default_knots(figs[0], curvatures=curvatures)
+    else:
+        grid = default_grid(figs, config.episode.stimulation(figs), curvatures=curvatures,
+                            speed_limits=hand_speed_limits(figs, curvatures),
+                            speeds=config.speeds)
     if config.init == "default":
-        return default_knots(gait, curvatures=config.knots())
+        return grid
     if config.init == "straight":
-        flat = Policy(turn=0.0, heading_gain=0.0)
-        return MlrParams(config.knots(), policies=[flat] * len(config.knots())).validate()
+        return dataclasses.replace(grid, policies=[
+            dataclasses.replace(p, turn=0.0, heading_gain=0.0) for p in grid.policies])
     params = load_yaml_typed(config.init, MlrParams).validate()
-    if params.curvatures != config.knots():
+    if params.curvatures != curvatures:
         raise InputError(f"{config.init} has knots at {params.curvatures}; training needs "
-                         f"{config.knots()}")
+                         f"{curvatures}")
+    if params.rows == 1 and not params.gaits.networks and grid.rows > 1:
+        return dataclasses.replace(grid, policies=params.policies * grid.rows)
+    if (params.speeds, params.gaits.networks) != (grid.speeds, grid.gaits.networks):
+        raise InputError(f"{config.init} has the speed knots {params.speeds} and the gaits "
+                         f"{params.gaits.networks}; training needs {grid.speeds} and "
+                         f"{grid.gaits.networks}, or a file of one speed row")
     return params
+
+
+def check_cells(config: TrainConfig, init: MlrParams, figs: list[GaitFigures]) -> None:
+    """InputError for a training speed the MLR cannot walk: above its fastest gait, or above
+    its speed limit at a training curvature (the cell's policy would never be walked)."""
+    for v in config.speeds:
+        check_reach(init, figs, config.episode.networks(), v)
+        for k in config.curvatures:
+            if init.stimulation(k, v) < v:
+                raise InputError(f"speed {v:g} m/s on the curvature {k:g} 1/m is above the "
+                                 f"MLR's limit there, {init.stimulation(k, v):.3g} m/s "
+                                 "(speed_limits): its policy would never be walked")
 
 
 def path_of(kappa: float, speed: float) -> PathSpec:
@@ -186,89 +267,113 @@ def path_of(kappa: float, speed: float) -> PathSpec:
                     speed=speed)
 
 
+@dataclass(frozen=True)
+class Cell:
+    """A trained knot of the grid: the knot curvature |κ| (1/m) at a training speed (m/s), at
+    `index` in the MLR's speed-major policies."""
+
+    knot: int  # index in the knot curvatures
+    curvature: float  # |κ|, 1/m
+    speed: float  # m/s
+    index: int  # row · curvature knots + knot
+
+    @property
+    def key(self) -> str:
+        return walk_key(self.curvature, self.speed)
+
+
 class Training:
-    """The state of a training run: learners per knot, rollout records, best candidates."""
+    """The state of a training run: learners per cell, rollout records, best candidates."""
 
     def __init__(self, config: TrainConfig, init: MlrParams, state: dict | None = None):
         self.config, self.init = config, init
-        self.knots = config.knots()
+        self.knots = list(init.curvatures)
         self.curvatures = {i: [k for k in config.curvatures if abs(k) == c]
                            for i, c in enumerate(self.knots)}
-        self.trained = self.trained_knots(config)
+        self.cells = self.trained_cells(config, init)
         self.entries = {i: [NAMES.index(n) for n in config.learned
                             if not (n == "turn" and self.knots[i] == 0.0)]
-                        for i in self.trained}
+                        for i in {cell.knot for cell in self.cells}}
         state = state or {}
-        self.learners: dict[int, Learner] = {}
-        for j, i in enumerate(self.trained):
-            idx = self.entries[i]
-            x0 = init.matrix()[i, idx]
+        matrix = init.matrix()
+        self.learners: dict[Cell, Learner] = {}
+        for ordinal, cell in enumerate(self.cells):
+            idx = self.entries[cell.knot]
             lower = np.array([SEARCH_BOX[NAMES[e]][0] for e in idx])
             upper = np.array([SEARCH_BOX[NAMES[e]][1] for e in idx])
             try:
-                self.learners[i] = make_learner(
-                    config.learner, x0, lower, upper, seed=config.seed + j,
+                self.learners[cell] = make_learner(
+                    config.learner, matrix[cell.index, idx], lower, upper,
+                    seed=config.seed + ordinal,
                     options={**config.learner_options,
                              "rollouts": config.rollouts_per_iteration},
-                    state=state.get("learners", {}).get(str(self.knots[i])))
+                    state=state.get("learners", {}).get(cell.key))
             except InputError as e:
-                raise InputError(f"the learner of knot {self.knots[i]:g}: {e}") from None
+                raise InputError(f"the learner of cell {cell.key}: {e}") from None
         self.records: list[dict] = state.get("records", [])
         self.evaluations: dict = state.get("evaluations", {})
         self.wall_s: float = state.get("wall_s", 0.0)
 
     @staticmethod
-    def trained_knots(config: TrainConfig) -> list[int]:
-        """Indices of the knots with training curvatures (each has a learner)."""
-        return [i for i, c in enumerate(config.knots())
+    def trained_cells(config: TrainConfig, init: MlrParams) -> list[Cell]:
+        """The cells with training curvatures, speed-major (each has a learner): on one
+        speed row (no speed knots) at row 0, else at the row of their speed."""
+        knots = list(init.curvatures)
+        return [Cell(i, c, float(v), (init.speeds.index(v) if init.speeds else 0) * len(knots)
+                     + i)
+                for v in config.speeds for i, c in enumerate(knots)
                 if any(abs(k) == c for k in config.curvatures)]
 
     @property
     def iteration(self) -> int:
         return min(learner.iteration for learner in self.learners.values())
 
-    def mlr_with(self, knot: int, entries: np.ndarray) -> MlrParams:
-        """The initial MLR with one knot's learned entries replaced."""
+    def _with(self, chosen: dict[Cell, np.ndarray]) -> MlrParams:
+        """The initial MLR with each given cell's learned entries replaced."""
         matrix = self.init.matrix()
-        matrix[knot, self.entries[knot]] = entries
-        return MlrParams(list(self.knots), policies=[Policy.from_vector(v) for v in matrix])
+        for cell, entries in chosen.items():
+            matrix[cell.index, self.entries[cell.knot]] = entries
+        return dataclasses.replace(self.init,
+                                   policies=[Policy.from_vector(v) for v in matrix])
+
+    def mlr_with(self, cell: Cell, entries: np.ndarray) -> MlrParams:
+        """The initial MLR with one cell's learned entries replaced."""
+        return self._with({cell: entries})
 
     def best_mlr(self) -> MlrParams:
-        """Per knot the best of its initial policy and every candidate walked, by the mean
-        objective over the knot's curvatures (the same protocol for all of them)."""
-        matrix = self.init.matrix()
-        for i in self.trained:
-            _, entries = self._best(i)
-            if entries is not None:
-                matrix[i, self.entries[i]] = entries
-        return MlrParams(list(self.knots), policies=[Policy.from_vector(v) for v in matrix])
+        """Per cell the best of its initial policy and every candidate walked, by the mean
+        objective over the cell's curvatures (the same protocol for all of them)."""
+        best = {cell: self._best(cell)[1] for cell in self.cells}
+        return self._with({cell: entries for cell, entries in best.items()
+                           if entries is not None})
 
-    def _best(self, knot: int, iterations: int | None = None):
-        """(objective, entries) of the knot's best candidate within the first `iterations`
+    def _best(self, cell: Cell, iterations: int | None = None):
+        """(objective, entries) of the cell's best candidate within the first `iterations`
         (all), or the initial policy's objective and None when none beats it."""
         initial = self.evaluations.get("initial", {})
-        start = np.mean([initial[str(k)]["objective"] for k in self.curvatures[knot]]) \
-            if initial else -math.inf
-        walked = [(c["objective"], c["entries"]) for c in self.candidates(knot, iterations)]
+        start = np.mean([initial[walk_key(k, cell.speed)]["objective"]
+                         for k in self.curvatures[cell.knot]]) if initial else -math.inf
+        walked = [(c["objective"], c["entries"]) for c in self.candidates(cell, iterations)]
         best = max(walked, default=(-math.inf, None), key=lambda w: w[0])
         return best if best[1] is not None and best[0] > start else (start, None)
 
     def best_so_far(self) -> list[float]:
         """After each iteration, the trained MLR's objective as training measured it: the mean
-        over the training curvatures of its knot's best (`best_mlr`)."""
+        over the training walks of its cell's best (`best_mlr`)."""
         curve = []
         for n in range(1, self.iteration + 1):
-            values = [self._best(i, n)[0] for i in self.trained for _ in self.curvatures[i]]
+            values = [self._best(cell, n)[0] for cell in self.cells
+                      for _ in self.curvatures[cell.knot]]
             curve.append(float(np.mean(values)) if values else math.nan)
         return curve
 
-    def candidates(self, knot: int, iterations: int | None = None) -> list[dict]:
-        """Every candidate of a knot walked so far (within the first `iterations`): its
+    def candidates(self, cell: Cell, iterations: int | None = None) -> list[dict]:
+        """Every candidate of a cell walked so far (within the first `iterations`): its
         entries and mean objective (NaN ones, failed, left out)."""
         by_candidate = {}
         for r in self.records:
-            if r["knot"] == self.knots[knot] and (iterations is None
-                                                  or r["iteration"] < iterations):
+            if (r["knot"], r["commanded_speed"]) == (cell.curvature, cell.speed) and (
+                    iterations is None or r["iteration"] < iterations):
                 by_candidate.setdefault((r["iteration"], r["candidate"]), []).append(r)
         out = []
         for rows in by_candidate.values():
@@ -277,29 +382,30 @@ class Training:
                 out.append({"objective": objective, "entries": rows[0]["entries"]})
         return out
 
-    def episodes(self) -> list[tuple[int, int, float, Episode]]:
-        """(knot, candidate, curvature, episode) of this iteration's rollouts: every candidate
-        of a knot on each of its curvatures."""
+    def episodes(self) -> list[tuple[Cell, int, float, Episode]]:
+        """(cell, candidate, curvature, episode) of this iteration's rollouts: every candidate
+        of a cell on each of its curvatures, at its speed."""
         out = []
-        for i in self.trained:
-            for c, candidate in enumerate(self.learners[i].ask()):
-                mlr = self.mlr_with(i, candidate)
-                out += [(i, c, kappa, Episode(mlr, path_of(kappa, self.config.speed)))
-                        for kappa in self.curvatures[i]]
+        for cell in self.cells:
+            for c, candidate in enumerate(self.learners[cell].ask()):
+                mlr = self.mlr_with(cell, candidate)
+                out += [(cell, c, kappa, Episode(mlr, path_of(kappa, cell.speed)))
+                        for kappa in self.curvatures[cell.knot]]
         return out
 
     def tell(self, episodes, results) -> None:
         objectives = {}
-        for (i, c, kappa, episode), result in zip(episodes, results, strict=True):
-            record = {"iteration": self.iteration, "knot": self.knots[i], "candidate": c,
-                      "curvature": kappa,
-                      "entries": episode.mlr.matrix()[i, self.entries[i]].tolist(),
+        for (cell, c, kappa, episode), result in zip(episodes, results, strict=True):
+            record = {"iteration": self.iteration, "knot": cell.curvature, "candidate": c,
+                      "curvature": kappa, "commanded_speed": cell.speed,
+                      "entries": episode.mlr.matrix()[cell.index,
+                                                      self.entries[cell.knot]].tolist(),
                       **terms(result, self.config.velocity_penalty)}
             self.records.append(record)
-            objectives.setdefault(i, {}).setdefault(c, []).append(record["objective"])
-        for i, per_candidate in objectives.items():
-            learner = self.learners[i]
-            # A candidate's payoff: its mean over the knot's curvatures (NaN if one failed).
+            objectives.setdefault(cell, {}).setdefault(c, []).append(record["objective"])
+        for cell, per_candidate in objectives.items():
+            learner = self.learners[cell]
+            # A candidate's payoff: its mean over the cell's curvatures (NaN if one failed).
             learner.tell(learner.ask(), np.array([np.mean(per_candidate[c])
                                                   for c in sorted(per_candidate)]))
 
@@ -307,8 +413,8 @@ class Training:
         return {"config_digest": self.config.digest(),
                 "config": self.config.dump(),
                 "iteration": self.iteration,
-                "learners": {str(self.knots[i]): _plain(learner.to_state())
-                             for i, learner in self.learners.items()},
+                "learners": {cell.key: _plain(learner.to_state())
+                             for cell, learner in self.learners.items()},
                 "records": self.records, "evaluations": self.evaluations,
                 "wall_s": self.wall_s}
 
@@ -329,16 +435,25 @@ def terms(result: dict, velocity_penalty: float) -> dict:
             "error": None}
 
 
-def evaluate(executor: Executor, config: TrainConfig, mlr: MlrParams, which: str) -> dict:
-    """Each training curvature walked once under `mlr` (the `which` MLR): {curvature: terms}.
-    A failed walk stops the run (RunError): a payoff it reports is never NaN."""
-    results = executor.run([Episode(mlr, path_of(k, config.speed)) for k in config.curvatures])
-    for k, r in zip(config.curvatures, results, strict=True):
+def held_out_s(config: TrainConfig) -> float:
+    """The held-out walks' duration (s): HELD_OUT_FACTOR × the rollouts'."""
+    return HELD_OUT_FACTOR * config.episode.simulation_duration
+
+
+def evaluate(executor: Executor, config: TrainConfig, mlr: MlrParams, which: str,
+             duration_s: float | None = None) -> dict:
+    """Every training curvature walked once at every training speed under `mlr` (the `which`
+    MLR), for the rollouts' duration or `duration_s`: {"κ@v": terms}. A failed walk stops the
+    run (RunError): a payoff it reports is never NaN."""
+    walks = config.walks()
+    results = executor.run([Episode(mlr, path_of(k, v), duration_s) for k, v in walks])
+    seconds = duration_s or config.episode.simulation_duration
+    for (k, v), r in zip(walks, results, strict=True):
         if r.get(FAILED):
-            raise RunError(f"the {which} MLR's evaluation walk on the curvature {k:g} 1/m "
-                           f"failed twice ({r['error']})")
-    return {str(k): terms(r, config.velocity_penalty)
-            for k, r in zip(config.curvatures, results, strict=True)}
+            raise RunError(f"the {which} MLR's {seconds:g} s evaluation walk on the curvature "
+                           f"{k:g} 1/m at {v:g} m/s failed twice ({r['error']})")
+    return {walk_key(k, v): terms(r, config.velocity_penalty)
+            for (k, v), r in zip(walks, results, strict=True)}
 
 
 def mean_total(evaluation: dict) -> float:
@@ -359,9 +474,9 @@ def load_training(out: Path, config: TrainConfig, init: MlrParams, resume: bool)
         raise InputError(f"{out} already holds a training run: --resume to continue it, or "
                          "another --out")
     state = checkpoint.read_state(path, config.digest(), config.rollouts())
-    knots = [str(config.knots()[i]) for i in Training.trained_knots(config)]
     try:
-        checkpoint.check_state_types(state, knots)
+        checkpoint.check_state_types(state, [c.key for c in Training.trained_cells(config,
+                                                                                   init)])
         training = Training(config, init, state)
         checkpoint.check_state(state, training)
     except InputError as e:
@@ -376,7 +491,9 @@ def train(config: TrainConfig, out: str | Path, resume: bool = False,
     --json` prints. `executor` (default: a LocalExecutor of `workers`) runs the rollouts."""
     config.validate()
     out = Path(out)
-    init = initial_mlr(config, GaitFigures.of(load_network(config.episode.cpg_network)))
+    figs = gait_figures(config)
+    init = initial_mlr(config, figs)
+    check_cells(config, init, figs)
     own = executor is None
     executor = executor or LocalExecutor(config.episode, workers, timeout_s)
     try:
@@ -386,18 +503,26 @@ def train(config: TrainConfig, out: str | Path, resume: bool = False,
     finally:
         if own:
             executor.close()
-    initial, final = training.evaluations["initial"], training.evaluations["final"]
+    before, after = (training.evaluations[f"held_out_{w}"] for w in ("initial", "final"))
     return {"learner": config.learner, "rollouts": len(training.records),
-            "wall_s": training.wall_s, "payoff_initial": mean_total(initial),
-            "payoff_final": mean_total(final),
-            "curvatures": {k: {"before": initial[k], "after": final[k]} for k in initial},
+            "wall_s": training.wall_s, "payoff_initial": mean_total(before),
+            "payoff_final": mean_total(after),
+            "evaluation": {"walks": "held out: every training curvature and speed walked for "
+                                    f"{HELD_OUT_FACTOR:g} × the rollouts' duration; the "
+                                    "candidates were picked on the rollouts",
+                           "duration_s": held_out_s(config)},
+            "cells": {k: {"before": before[k], "after": after[k]} for k in before},
             "policy": str(out / POLICY)}
 
 
 def _run(training: Training, executor: Executor, out: Path, progress: bool | None) -> None:
     config, start = training.config, time.perf_counter()
     if "initial" not in training.evaluations:
+        # The initial MLR on the rollouts' walks (what a candidate must beat to be picked),
+        # and on the held-out ones (what the trained MLR is reported against).
         training.evaluations["initial"] = evaluate(executor, config, training.init, "initial")
+        training.evaluations["held_out_initial"] = evaluate(
+            executor, config, training.init, "initial", held_out_s(config))
     with progress_bar(progress, total=config.iterations, initial=training.iteration,
                       desc="train", unit="iteration") as bar:
         while training.iteration < config.iterations:
@@ -417,9 +542,9 @@ def _run(training: Training, executor: Executor, out: Path, progress: bool | Non
                         if not math.isnan(r["objective"])), default=math.nan)
             bar.set_postfix(best=f"{best:.3f}", rollouts_min=f"{rate:.1f}")
             bar.update(1)
-    if "final" not in training.evaluations:
-        training.evaluations["final"] = evaluate(executor, config, training.best_mlr(),
-                                                 "trained")
+    if "held_out_final" not in training.evaluations:
+        training.evaluations["held_out_final"] = evaluate(
+            executor, config, training.best_mlr(), "trained", held_out_s(config))
         training.wall_s += time.perf_counter() - start
         write_outputs(out, training)
 

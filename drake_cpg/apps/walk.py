@@ -19,7 +19,6 @@ rate its own motion loop reads them) and holds its targets over each plant step
 import dataclasses
 from dataclasses import dataclass, field
 
-import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import SimulatorConfig
 from pydrake.systems.framework import Diagram, DiagramBuilder
@@ -159,6 +158,13 @@ class WalkScenario:
             return MlrParams(list(KNOTS), policies=[self.policy] * len(KNOTS))
         if len(gaits) == 1:
             return default_knots(gaits[0], self.policy)
+        return default_grid(gaits, self.stimulation(gaits), self.policy,
+                            speed_limits=hand_speed_limits(gaits))
+
+    def stimulation(self, gaits: list[GaitFigures]) -> GaitStimulation:
+        """The hand-designed crossfades between the scenario's basic gaits (`gaits`: their
+        figures): from each gait's speed to the next one's. Gaits out of speed order are
+        refused."""
         names = self.networks()
         for i, (a, b) in enumerate(zip(gaits, gaits[1:], strict=False)):
             if b.speed_mps <= a.speed_mps:
@@ -166,8 +172,7 @@ class WalkScenario:
                                  f"({b.speed_mps:.3g} m/s) comes after {names[i]} "
                                  f"({a.speed_mps:.3g} m/s)")
         fades = [[a.speed_mps, b.speed_mps] for a, b in zip(gaits, gaits[1:], strict=False)]
-        return default_grid(gaits, GaitStimulation(list(self.gaits), fades), self.policy,
-                            speed_limits=hand_speed_limits(gaits))
+        return GaitStimulation(list(self.gaits), fades)
 
 
 @dataclass
@@ -205,10 +210,11 @@ class WalkingDiagram:
         another path, without rebuilding: the MLR's knots and the HLDU's path, the CPG's held
         inputs and targets at t = 0, and NAO standing in the posture they command. (The strip
         on the ground stays the built path's: a vision run is built for its path.)"""
-        if len(params.curvatures) != len(self.mlr.curvatures) or \
-                np.any(np.array(params.curvatures) != self.mlr.curvatures):
-            raise InputError(f"these MLR parameters have knots at {params.curvatures}, the "
-                             f"diagram's MLR at {list(self.mlr.curvatures)}")
+        # Only the knot policies are a parameter of the built MLR: its grid, cap and gaits
+        # are structure, which another set of parameters must share.
+        if params.grid() != self.params.grid():
+            raise InputError(f"these MLR parameters have another grid than the diagram's MLR: "
+                             f"{params.grid()} against {self.params.grid()}")
         mlr_context = self.mlr.GetMyMutableContextFromRoot(root_context)
         self.mlr.set_knots(mlr_context, params.matrix())
         self.hldu.set_path(self.hldu.GetMyMutableContextFromRoot(root_context), path)

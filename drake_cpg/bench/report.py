@@ -148,7 +148,8 @@ def policy_learning(out: Path, quick: bool) -> str:
     return ("Training from the hand-designed MLR on the curvatures "
             f"{', '.join(f'{k:g}' for k in base.curvatures)} 1/m "
             f"({base.episode.simulation_duration:g} s rollouts; docs/mlr.md). Payoff: the "
-            "mean total over the curvatures of one evaluation walk each.\n\n"
+            "mean total over the curvatures of one held-out walk each (twice the rollouts' "
+            "duration).\n\n"
             "| learner | rollouts | payoff before | payoff after | wall (s) |\n"
             "|---|---|---|---|---|\n" + "\n".join(rows) +
             "\n\nPolicy gradient:\n\n![pg](pg/learning_curve.png)\n\nCMA-ES:\n\n"

@@ -17,13 +17,11 @@ from drake_cpg.apps.rollouts import (
     WalkRunner,
     run_episodes,
 )
-from drake_cpg.apps.train import TrainConfig, initial_mlr, load_training, train
+from drake_cpg.apps.train import TrainConfig, gait_figures, initial_mlr, load_training, train
 from drake_cpg.apps.walk import WalkScenario, run_walk
 from drake_cpg.bench import Section
-from drake_cpg.cpg.persistence import load_network
 from drake_cpg.cpg.policy import Policy
 from drake_cpg.hldu.paths import PathSpec
-from drake_cpg.mlr.mapping import GaitFigures
 from drake_cpg.mlr.system import default_knots
 from drake_cpg.nao.joints import MOTORS
 
@@ -133,7 +131,8 @@ def throughput_section(quick: bool) -> Section:
 
 def _episodes(runner: WalkRunner, count: int) -> list[Episode]:
     """Walks of different policies on a straight path, as a learner's iteration asks them."""
-    return [Episode(default_knots(runner.gait, Policy(
+    (gait,) = runner.figures(runner.scenario)
+    return [Episode(default_knots(gait, Policy(
         step_amplitude=0.9 + 0.2 * k / max(count - 1, 1), frequency_scale=1.0 - 0.05 * (k % 2))),
         PathSpec()) for k in range(count)]
 
@@ -195,14 +194,14 @@ def learning_section(quick: bool) -> Section:
     if quick:
         config = TrainConfig(curvatures=[0.0], iterations=2, rollouts_per_iteration=3)
         config.episode.simulation_duration = 1.0
-    gait = GaitFigures.of(load_network(config.episode.cpg_network))
+    figs = gait_figures(config)
     runs = {}
     for learner in ("pg", "cmaes"):
         learner_config = dataclasses.replace(config, learner=learner)
         with tempfile.TemporaryDirectory() as out:
             summary = train(learner_config, out, workers=2, progress=False)
             training = load_training(Path(out), learner_config,
-                                     initial_mlr(learner_config, gait), True)
+                                     initial_mlr(learner_config, figs), True)
         per_iteration = len(training.records) // training.iteration
         runs[learner] = (summary, training.best_so_far(), per_iteration)
     per_iteration = runs["pg"][2]  # the same for both: K candidates on each curvature
@@ -231,7 +230,8 @@ def learning_section(quick: bool) -> Section:
                f"{config.seed}; rollouts: training's own, without the walks before and after. "
                "The objective is the payoff less the velocity-limit penalty, "
                "the mean over the curvatures of each knot's best candidate so far; the last "
-               "rows walk the final MLR once more on every curvature (docs/mlr.md)."),
+               "rows walk the final MLR once more on every curvature, for twice the rollouts' "
+               "duration (held out; docs/mlr.md)."),
     )
 
 

@@ -8,11 +8,16 @@ SHORTHANDS = (
     Shorthand("--curvatures", ("curvatures",), "path curvatures to train on, 1/m, + left "
               "(default 0,0.5,1)", {"metavar": "K,K,..."},
               lambda text: {"curvatures": scenario.number_list("--curvatures", text)}),
-    Shorthand("--speed", ("speed",), "commanded speed, m/s", {"type": float, "metavar": "V"}),
+    Shorthand("--speeds", ("speeds",), "commanded speeds to train at, m/s, increasing "
+              "(default 0.2; more than one: over the basic gaits slow, default, fast)",
+              {"metavar": "V,V,..."},
+              lambda text: {"speeds": scenario.number_list("--speeds", text)}),
+    Shorthand("--speed", ("speeds",), "one commanded speed, m/s (--speeds V)",
+              {"type": float, "metavar": "V"}, lambda v: {"speeds": [v]}),
     Shorthand("--learner", ("learner",), "pg (default) or cmaes", {}),
     Shorthand("--iterations", ("iterations",), "learner iterations",
               {"type": int, "metavar": "N"}),
-    Shorthand("--rollouts-per-iteration", ("rollouts_per_iteration",), "candidates per knot "
+    Shorthand("--rollouts-per-iteration", ("rollouts_per_iteration",), "candidates per cell "
               "and iteration", {"type": int, "metavar": "K"}),
     Shorthand("--episode-s", ("episode.simulation_duration",), "length of a rollout, s",
               {"type": float, "metavar": "T"}),
@@ -52,6 +57,8 @@ def add_parser(sub) -> None:
 def config_from_args(args):
     from drake_cpg.apps.train import TrainConfig
 
+    if args.speed is not None and args.speeds is not None:
+        raise InputError("give --speed V or --speeds V,V,..., not both")
     return scenario.load_from_args(args, TrainConfig, SHORTHANDS).validate()
 
 

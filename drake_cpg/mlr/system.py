@@ -126,6 +126,12 @@ class MlrParams:
             p.validate()
         return self
 
+    def grid(self) -> "MlrParams":
+        """These parameters without their knot policies: the knot curvatures and speeds, the
+        speed limits and the gaits, which a built MlrPolicy holds as structure (only the
+        policies are its numeric parameter)."""
+        return dataclasses.replace(self, policies=[])
+
     def matrix(self) -> np.ndarray:
         """(rows · curvature knots, 11) policy vectors, speed-major."""
         return np.array([p.vector() for p in self.policies])
@@ -154,18 +160,19 @@ def default_knots(gait: GaitFigures, base: Policy | None = None,
 
 def default_grid(gaits: list[GaitFigures], stimulation: GaitStimulation,
                  base: Policy | None = None, curvatures=KNOTS,
-                 speed_limits: list[float] | None = None) -> MlrParams:
+                 speed_limits: list[float] | None = None, speeds=()) -> MlrParams:
     """The hand-designed MLR over basic gaits (figures slow to fast): at each speed knot σ
     the gaits are weighed as `stimulation` says, and the policy makes up what the blend's
     speed v(u) misses by r = σ / v(u): with shorter steps (step_amplitude × r) below the
     slowest gait's speed, where σ → 0 steps in place, and with a quicker tempo
     (frequency_scale × r) above it (1 on crossfades between the gaits' speeds). Its turn is
     the blend's default turn. The speed knots are half the slowest gait's speed, every gait's
-    speed and the crossfades' ends, so the grid is the hand map between them too."""
+    speed and the crossfades' ends, so the grid is the hand map between them too, and any
+    further `speeds` (m/s; a training's, whose rows it learns)."""
     base = base or Policy()
     fades = stimulation.crossfades
     knots = sorted({gaits[0].speed_mps / 2} | {g.speed_mps for g in gaits} |
-                   {v for fade in fades for v in fade})
+                   {v for fade in fades for v in fade} | {float(v) for v in speeds})
     policies = []
     for sigma in knots:
         blend = GaitFigures.blend(gaits, gait_weights(sigma, fades))
