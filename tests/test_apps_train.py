@@ -98,9 +98,9 @@ def test_a_cells_candidates_are_walked_at_its_speed_on_its_knot_alone():
     # where the MLR reads that knot: a row index taken curvature-major, or the learner of
     # one speed writing into another's row, would walk the initial policy instead.
     config = _over_speeds()
-    assert config.episode.gaits == ["slow", "default", "fast"]  # several speeds: the gaits
+    assert config.episode.networks() == ["slow", "default", "fast"]
     init = initial_mlr(config, gait_figures(config))
-    assert {0.12, 0.2} <= set(init.speeds) and init.gaits.networks == config.episode.gaits
+    assert {0.12, 0.2} <= set(init.speeds) and init.gaits.networks == config.episode.networks()
     training = Training(config, init)
     assert [c.key for c in training.cells] == ["0.0@0.12", "1.0@0.12", "0.0@0.2", "1.0@0.2"]
     walked = set()
@@ -124,7 +124,7 @@ def test_a_one_speed_init_stands_at_every_speed():
     config = _over_speeds(init=str(DATA / "policy.yaml"))
     old = load_yaml_typed(DATA / "policy.yaml", MlrParams).validate()
     init = initial_mlr(config, gait_figures(config))
-    assert init.rows == len(init.speeds) > 1 and init.gaits.networks == config.episode.gaits
+    assert init.rows == len(init.speeds) > 1 and init.gaits.networks == config.episode.networks()
     for kappa in (0.0, 0.7, -1.0):
         for speed in (0.05, 0.12, 0.17, 0.3):
             assert init.policy_vector(kappa, speed) == pytest.approx(

@@ -128,6 +128,15 @@ def test_the_untrained_grid_is_the_hand_speed_map():
         assert mlr.yaw_rate_command_output.Eval(ctx)[0] == pytest.approx(kappa * sigma)
 
 
+def test_a_training_speed_stands_in_for_the_hand_knot_beside_it():
+    # Training at 0.148 m/s beside the default gait's 0.15 m/s knot: kept as two rows, the walks
+    # commanded 0.15 would take the untrained row's policy and not the one trained for them.
+    params = default_grid(GAITS, STIMULATION, speeds=[0.148, 0.2])
+    assert params.speeds == pytest.approx([0.05, 0.1, 0.148, 0.2, 0.3])
+    hand = default_grid(GAITS, STIMULATION)
+    assert default_grid(GAITS, STIMULATION, speeds=[0.15]).speeds == hand.speeds
+
+
 def test_speed_limits_keep_the_fast_gait_off_tight_arcs():
     params = default_grid(GAITS, STIMULATION, speed_limits=[0.3, 0.3, 0.3, 0.15])
     assert params.stimulation(2.0, 0.3) == 0.15 and params.stimulation(-2.0, 0.3) == 0.15

@@ -45,6 +45,7 @@ from drake_cpg.io import require_finite
 from drake_cpg.mlr.mapping import GaitFigures, default_turn, gait_weights
 
 KNOTS = (0.0, 0.5, 1.0, 2.0)  # 1/m: straight, and arcs of 2, 1 and 0.5 m
+KNOT_MERGE_MPS = 0.005  # default_grid: a further speed knot this close replaces a hand one
 TURN = INDEX["turn"]
 LOWER = np.array([BOUNDS[n][0] for n in NAMES])
 UPPER = np.array([BOUNDS[n][1] for n in NAMES])
@@ -168,11 +169,16 @@ def default_grid(gaits: list[GaitFigures], stimulation: GaitStimulation,
     (frequency_scale × r) above it (1 on crossfades between the gaits' speeds). Its turn is
     the blend's default turn. The speed knots are half the slowest gait's speed, every gait's
     speed and the crossfades' ends, so the grid is the hand map between them too, and any
-    further `speeds` (m/s; a training's, whose rows it learns)."""
+    further `speeds` (m/s; a training's, whose rows it learns). A further speed within
+    KNOT_MERGE_MPS of a hand knot stands in for it: two rows that close would split what is
+    trained at one commanded speed from the row that speed's walks use."""
     base = base or Policy()
     fades = stimulation.crossfades
-    knots = sorted({gaits[0].speed_mps / 2} | {g.speed_mps for g in gaits} |
-                   {v for fade in fades for v in fade} | {float(v) for v in speeds})
+    further = {float(v) for v in speeds}
+    hand = {gaits[0].speed_mps / 2} | {g.speed_mps for g in gaits} | \
+        {v for fade in fades for v in fade}
+    knots = sorted(further | {v for v in hand
+                              if all(abs(v - w) > KNOT_MERGE_MPS for w in further)})
     policies = []
     for sigma in knots:
         blend = GaitFigures.blend(gaits, gait_weights(sigma, fades))
