@@ -17,6 +17,7 @@ from pydrake.systems.primitives import (
 )
 
 from drake_cpg.cpg import layer_kernels, layer_readout, network
+from drake_cpg.cpg.activity import GaitActivity
 from drake_cpg.cpg.layer import ContinuousCpgLayer, DiscreteCpgLayer, MakeCpgLayer
 from drake_cpg.cpg.layer_kernels import GYRO_FILTER_S, TURN_LIMIT
 from drake_cpg.cpg.layer_readout import LOAD_NETWORK, TURN_PREFIX, layer_state
@@ -300,12 +301,13 @@ def test_missing_networks_are_refused():
         ContinuousCpgLayer(network.network_set(OMEGA, lonely, method="two-stage"))
 
 
-def _driven_layer(time_step, net=None, weights=None, theta0=0.0, duration=1.5):
+def _driven_layer(time_step, net=None, weights=None, theta0=0.0, duration=1.5, stops=False):
     """The layer under moving inputs (sampled at 100 Hz: by zero-order holds before the
     continuous layer, by the discrete layer itself); returns its held targets every 1 ms for
     `duration` s. `net`: a set or the gaits' sets; `weights`: (start, centre, swing), the gait
     weights held at t = 0 and then centre + swing · sin(4t) (default: gait 0 alone);
-    `theta0`: the root's phase at t = 0 (rad)."""
+    `theta0`: the root's phase at t = 0 (rad); `stops`: its activity (drake_cpg.cpg.activity)
+    falls at 0.27 s, rises again at 0.97 s and falls at 1.32 s (walk = sin(6t + 1) > ½)."""
     h = 1e-3
     net = net or _set()
     gaits = 1 if isinstance(net, network.LcpgnnSet) else len(net)
@@ -329,6 +331,11 @@ def _driven_layer(time_step, net=None, weights=None, theta0=0.0, duration=1.5):
         builder.Connect(builder.AddSystem(ConstantVectorSource(bias)).get_output_port(),
                         total.get_input_port(1))
         inputs.append((port, total, start_u if port is cpg.gait_weights_input else np.zeros(n)))
+    if stops:
+        activity = builder.AddSystem(GaitActivity(1.0, 0.3, 0.01))
+        walk = builder.AddSystem(Sine([1.0], [6.0], [1.0], 1))
+        builder.Connect(walk.get_output_port(0), activity.walk_input)
+        inputs.append((cpg.activity_input, activity, activity.start(True)))
     holds = []
     for port, source, initial in inputs:
         source = source if source in builder.GetSystems() else builder.AddSystem(source)
@@ -361,6 +368,23 @@ def _driven_layer(time_step, net=None, weights=None, theta0=0.0, duration=1.5):
             ctx.SetContinuousState(s0)
     sim.AdvanceTo(duration)
     return log.FindLog(sim.get_context()).data()
+
+
+def test_discrete_layer_reproduces_the_continuous_one_through_stops_and_starts():
+    # The activity switch is held as the other inputs are: a layer that read it unheld, or
+    # at another instant, or ramped it by its own steps, would part from the continuous one.
+    continuous, discrete = (_driven_layer(h, stops=True) for h in (0.0, 1e-3))
+    scale = np.abs(continuous).max(axis=1, keepdims=True) + 1e-12
+    assert np.abs(discrete - continuous).max() / scale.max() < 1e-9
+    # It stood: over [0.57, 0.97] s (after the 0.3 s stop) the targets hold still, at the
+    # offsets and posture the layer started in (but the ankles, which the gyro moves).
+    t = np.arange(continuous.shape[1]) * 1e-3
+    still = (t > 0.58) & (t < 0.96)
+    legs = [i for i, m in enumerate(MOTORS) if "Ankle" not in m]
+    q = continuous[legs][:, still]
+    np.testing.assert_allclose(q, np.repeat(q[:, :1], q.shape[1], axis=1), atol=1e-3)
+    np.testing.assert_allclose(q[:, 0], continuous[legs, 0], atol=1e-3)
+    assert np.abs(np.diff(continuous[:25, t > 1.0], axis=1)).max() > 1e-4  # and walked again
 
 
 @pytest.mark.parametrize("gaits", [1, 2])

@@ -123,23 +123,24 @@ def layer_cost_section(quick: bool, gaits: tuple[str, ...] = ("default",)) -> Se
     policy, sensors = Policy(turn=0.4).vector(), np.array([0.1, -0.2, 0.05, 30.0, 22.0])
     ds, out = np.empty_like(s), np.empty(50)
     held = held_inputs(weights.size)
-    args = (policy, weights, sensors[:3], sensors[3:], 0.05, True, 1.0, r.frequency,
+    activity = discrete.start_activity  # past the onset at t = 2 s
+    args = (policy, weights, sensors[:3], sensors[3:], 0.05, True, activity, r.frequency,
             r.oscillators, r.load)
     turn = layer_rhs_kernel.compiled(s, 2.0, *args, ds)
-    full = held_state(r, policy, 0.05, weights)
+    full = held_state(r, policy, 0.05, weights, activity)
     steps = round(discrete.sensor_period / discrete.time_step)
     kernels = {
         "right-hand side (layer_rhs_kernel)": lambda: layer_rhs_kernel.compiled(
             s, 2.0, *args, ds),
         "targets and their rates (layer_targets_kernel)": lambda: layer_targets_kernel.compiled(
-            s, ds, *turn, 2.0, policy, weights, True, 1.0, r.targets, out),
+            s, ds, *turn, 2.0, policy, weights, True, activity, r.targets, out),
         "one discrete step: Heun + targets (layer_step_kernel)":
             lambda: layer_step_kernel.compiled(
-                full, 2.0, 1e-3, full[-held:], False, True, 1.0, r.frequency,
+                full, 2.0, 1e-3, full[-held:], False, True, r.frequency,
                 r.oscillators, r.load, r.targets, np.empty_like(full), out),
         f"a sensor period: {steps} such steps (layer_period_kernel)":
             lambda: layer_period_kernel.compiled(
-                full, 2000, 1e-3, steps, full[-held:].copy(), True, 1.0, r.frequency,
+                full, 2000, 1e-3, steps, full[-held:].copy(), True, r.frequency,
                 r.oscillators, r.load, r.targets, np.empty_like(full),
                 np.empty(steps * (len(out) + 2))),
     }

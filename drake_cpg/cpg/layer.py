@@ -15,8 +15,9 @@ a network of zero amplitude), plus networks that are not motors:
   right sole, over the cycle: the layer's expectation of what the feet will feel.
 
 Motor targets (rad), with Q_j the output of network j at oscillation scale s_j (network.py),
-ramp ρ(t) = smoothstep(t / onset) the gait onset, T_m the turn pattern of motor m and m' its
-mirror motor with sign σ_m:
+ρ = smoothstep(a(t)) of the layer's activity a (drake_cpg.cpg.activity: it rises over the
+onset when walking is asked for, and falls to 0, the posture the walk starts in, over a stop),
+T_m the turn pattern of motor m and m' its mirror motor with sign σ_m:
 
     q_m = Q_m(s_m ρ) + posture_m + turn⁺ ρ T_m(θ) + turn⁻ ρ σ_m T_m'(θ + π) + feedback_m
     s = step_amplitude (hip, knee, ankle pitch), lateral_sway (hip and ankle roll),
@@ -32,7 +33,7 @@ Feedback pathways (switchable, gains from the policy vector):
                       (ψ stops integrating into the clip: anti-windup)
     feet → rhythm:    ω₀ ← ω₀ + clip(k_phase (c − ĉ(θ)) ∂ĉ/∂θ, ±ω₀/2),  c = measured load balance
 
-The desired rates q̇ the layer outputs are the exact time derivative of q (oscillators, onset
+The desired rates q̇ the layer outputs are the exact time derivative of q (oscillators, activity
 ramp, heading-driven turn, filtered gyro), so the LLJ's D term does not brake the pattern.
 
 The last line is gradient descent of the rhythm's phase on ½(c − ĉ(θ))²: the rhythm is pulled
@@ -64,6 +65,8 @@ from pydrake.systems.framework import BasicVector_, LeafSystem_, ValueProducer
 from pydrake.systems.scalar_conversion import TemplateSystem
 
 from drake_cpg.cpg import network
+from drake_cpg.cpg.activity import SIZE as ACTIVITY_SIZE
+from drake_cpg.cpg.activity import start_switch
 from drake_cpg.cpg.layer_kernels import held_inputs, layer_period_kernel
 from drake_cpg.cpg.layer_readout import (
     held_state,
@@ -98,7 +101,7 @@ def check_gait_weights(weights, gaits: int) -> np.ndarray:
 
 
 class _Layer:
-    """What the continuous and the discrete layer share: the gaits' readout, the five input
+    """What the continuous and the discrete layer share: the gaits' readout, the six input
     ports, the start targets."""
 
     def _declare_layer(self, network_sets, feedback: bool, onset_s: float, initial_weights):
@@ -107,6 +110,8 @@ class _Layer:
         self.onset_s = float(onset_s)
         if not (math.isfinite(self.onset_s) and self.onset_s >= 0):
             raise InputError(f"onset must be >= 0 s, got {onset_s!r}")
+        # Without an activity input: a walk from t = 0 (its stop ramp never runs).
+        self.start_activity = start_switch(True, self.onset_s, 0.0)
         self.gaits = len(self.network_sets)
         self.initial_weights = check_gait_weights(
             np.eye(self.gaits)[0] if initial_weights is None else initial_weights, self.gaits)
@@ -118,21 +123,30 @@ class _Layer:
         self.foot_forces_input = self.DeclareVectorInputPort("foot_forces", 2)
         self.yaw_rate_command_input = self.DeclareVectorInputPort("yaw_rate_command", 1)
         self.gait_weights_input = self.DeclareVectorInputPort("gait_weights", self.gaits)
+        self.activity_input = self.DeclareVectorInputPort("activity", ACTIVITY_SIZE)
+
+    def _activity(self, context):
+        """The activity switch: the input's, or start_activity while it is not connected."""
+        if self.activity_input.HasValue(context):
+            return self.activity_input.Eval(context)
+        return self.start_activity
 
     def _weights(self, weights) -> np.ndarray:
         return self.initial_weights if weights is None else check_gait_weights(weights,
                                                                                self.gaits)
 
-    def start_targets(self, policy, weights=None) -> np.ndarray:
-        """The desired motor state (50) the layer commands at t = 0 under `policy` and gait
-        `weights` (default initial_weights): its offsets and posture, before the onset, with
-        the sensors still silent."""
+    def start_targets(self, policy, weights=None, activity=None) -> np.ndarray:
+        """The desired motor state (50) the layer commands at t = 0 under `policy`, gait
+        `weights` (default initial_weights) and the activity switch `activity` (default
+        start_activity): its offsets and posture, before the onset, with the sensors still
+        silent."""
         weights = self._weights(weights)
+        activity = self.start_activity if activity is None else activity
         s0 = layer_state(self.readout)
         rates = layer_rhs(self.readout, s0, 0.0, policy, weights, np.zeros(3), np.zeros(2),
-                          0.0, self.feedback, self.onset_s)
+                          0.0, self.feedback, activity)
         return layer_targets(self.readout, s0, *rates, 0.0, policy, weights, self.feedback,
-                             self.onset_s)
+                             activity)
 
 
 _PORTS = """
@@ -142,6 +156,8 @@ _PORTS = """
         Input  yaw_rate_command (1, rad/s): the yaw rate the path asks for (curvature × speed).
         Input  gait_weights (G, 1): each gait's share u_g >= 0, Σ u_g = 1, in network_sets
                order (not checked: the MLR makes them).
+        Input  activity (3; s, 1, s): the activity switch (drake_cpg.cpg.activity), ρ's
+               course; optional: unconnected, a walk from t = 0 (start_activity).
         Output desired_state (50): motor targets (rad) then their exact rates (rad/s), MOTORS
                order.
         Output rhythm_phase (1, rad): phase of the rhythm (the master gait's network 0's
@@ -194,7 +210,8 @@ def ContinuousCpgLayer_(T):
                 self.readout, self._state(context), _value(context.get_time()),
                 self.policy_input.Eval(context), self.gait_weights_input.Eval(context),
                 self.gyro_input.Eval(context), self.foot_forces_input.Eval(context),
-                self.yaw_rate_command_input.Eval(context)[0], self.feedback, self.onset_s))
+                self.yaw_rate_command_input.Eval(context)[0], self.feedback,
+                self._activity(context)))
 
         def DoCalcTimeDerivatives(self, context, derivatives):
             derivatives.get_mutable_vector().SetFromVector(self._rates_cache.Eval(context)[0])
@@ -203,7 +220,7 @@ def ContinuousCpgLayer_(T):
             output.SetFromVector(layer_targets(
                 self.readout, self._state(context), *self._rates_cache.Eval(context),
                 _value(context.get_time()), self.policy_input.Eval(context),
-                self.gait_weights_input.Eval(context), self.feedback, self.onset_s))
+                self.gait_weights_input.Eval(context), self.feedback, self._activity(context)))
 
         def CalcPhase(self, context, output):
             xy = self._state(context)[[0, self._K]]
@@ -222,7 +239,7 @@ def DiscreteCpgLayer_(T):
 
         s is discrete state advanced once per time_step h by one step of second-order
         Runge–Kutta (Heun), the step the Simulator's runge_kutta2 takes at max_step_size h;
-        all five inputs are sampled every sensor_period (a multiple of h: NAO's 100 Hz motion
+        all six inputs are sampled every sensor_period (a multiple of h: NAO's 100 Hz motion
         cycle) and held, at the end of that state. The inputs being held between samples,
         the layer's course over a sensor period is known at its sample: one update there takes
         all its steps (one compiled call), keeping the targets computed at each step's start,
@@ -258,7 +275,8 @@ def DiscreteCpgLayer_(T):
                        else Policy().vector())
             # s after the latest sensor period, and that period (layer_period_kernel).
             self._state_index = self.DeclareDiscreteState(BasicVector_[T](
-                held_state(self.readout, policy0, 0.0, self.initial_weights)))
+                held_state(self.readout, policy0, 0.0, self.initial_weights,
+                           self.start_activity)))
             self._period_index = self.DeclareDiscreteState(BasicVector_[T](
                 self._start_period(policy0, self.initial_weights)))
             self._static = (self.readout.frequency, self.readout.oscillators,
@@ -275,20 +293,25 @@ def DiscreteCpgLayer_(T):
                             other.time_step, other.initial_policy, other.initial_weights,
                             other.sensor_period, converter=converter)
 
-        def SetStart(self, context, policy, weights=None, yaw_rate: float = 0.0) -> None:
-            """Starts a context under another policy, gait weights (default initial_weights)
-            and yaw-rate command than initial_policy: its held inputs and its targets at
-            t = 0."""
+        def SetStart(self, context, policy, weights=None, yaw_rate: float = 0.0,
+                     activity=None) -> None:
+            """Starts a context under another policy, gait weights (default initial_weights),
+            yaw-rate command and activity switch (default start_activity) than initial_policy:
+            its held inputs and its targets at t = 0."""
             policy, weights = np.asarray(policy, dtype=float), self._weights(weights)
-            context.SetDiscreteState(self._state_index,
-                                     held_state(self.readout, policy, yaw_rate, weights))
-            context.SetDiscreteState(self._period_index, self._start_period(policy, weights))
+            activity = self.start_activity if activity is None else np.asarray(activity,
+                                                                                dtype=float)
+            context.SetDiscreteState(self._state_index, held_state(
+                self.readout, policy, yaw_rate, weights, activity))
+            context.SetDiscreteState(self._period_index,
+                                     self._start_period(policy, weights, activity))
 
-        def _start_period(self, policy, weights) -> np.ndarray:
+        def _start_period(self, policy, weights, activity=None) -> np.ndarray:
             """The period before t = 0, every row the start targets and the start state's
             rhythm neuron."""
             s0 = layer_state(self.readout)
-            row = np.concatenate([self.start_targets(policy, weights), s0[[0, self._K]]])
+            row = np.concatenate([self.start_targets(policy, weights, activity),
+                                  s0[[0, self._K]]])
             return np.tile(row, self._sensor_steps)
 
         def _row(self, context) -> np.ndarray:
@@ -309,11 +332,11 @@ def DiscreteCpgLayer_(T):
             fresh = np.concatenate([
                 self.gyro_input.Eval(context), self.foot_forces_input.Eval(context),
                 self.policy_input.Eval(context), self.yaw_rate_command_input.Eval(context),
-                self.gait_weights_input.Eval(context)])
+                self._activity(context), self.gait_weights_input.Eval(context)])
             self._period_kernel(
                 context.get_discrete_state(self._state_index).get_value(),
                 round(_value(context.get_time()) / self.time_step), self.time_step,
-                self._sensor_steps, fresh, self.feedback, self.onset_s, *self._static,
+                self._sensor_steps, fresh, self.feedback, *self._static,
                 discrete_state.get_mutable_vector(self._state_index).get_mutable_value(),
                 discrete_state.get_mutable_vector(self._period_index).get_mutable_value())
 
@@ -351,13 +374,14 @@ def _warm_up(r, steps: int) -> None:
     do not pay for it: ~1 s once per process."""
     policy, weights = Policy().vector(), np.eye(r.frequency.size)[0]
     s = layer_state(r)
+    activity = start_switch(True, 1.0, 1.0)
     ds, turn, dturn = layer_rhs(r, s, 0.0, policy, weights, np.zeros(3), np.zeros(2), 0.0,
-                                True, 1.0)
-    layer_targets(r, s, ds, turn, dturn, 0.0, policy, weights, True, 1.0)
-    full = held_state(r, policy, 0.0, weights)
+                                True, activity)
+    layer_targets(r, s, ds, turn, dturn, 0.0, policy, weights, True, activity)
+    full = held_state(r, policy, 0.0, weights, activity)
     full.setflags(write=False)  # the discrete layer reads its state through read-only views
     fresh = full[-held_inputs(weights.size):].copy()  # and its inputs from a writable array
-    layer_period_kernel.compiled(full, 0, 1e-3, steps, fresh, True, 1.0, r.frequency,
+    layer_period_kernel.compiled(full, 0, 1e-3, steps, fresh, True, r.frequency,
                                  r.oscillators, r.load, r.targets, np.empty_like(full),
                                  np.empty(steps * (2 * len(MOTORS) + 2)))
 

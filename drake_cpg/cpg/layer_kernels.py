@@ -27,10 +27,12 @@ TORSO_PITCH, KNEE_BEND = INDEX["torso_pitch"], INDEX["knee_bend"]
 GYRO_PITCH_GAIN, GYRO_ROLL_GAIN = INDEX["gyro_pitch_gain"], INDEX["gyro_roll_gain"]
 HEADING_GAIN, PHASE_RESET_GAIN = INDEX["heading_gain"], INDEX["phase_reset_gain"]
 # The inputs the discrete layer samples and holds, at the end of its state: gyro (3), foot
-# forces (2), policy (11), yaw-rate command (1), gait weights (G); where each starts.
+# forces (2), policy (11), yaw-rate command (1), activity switch (3, drake_cpg.cpg.activity),
+# gait weights (G); where each starts.
 HELD_POLICY = 3 + 2
 HELD_YAW_RATE = HELD_POLICY + len(NAMES)
-HELD_WEIGHTS = HELD_YAW_RATE + 1
+HELD_ACTIVITY = HELD_YAW_RATE + 1
+HELD_WEIGHTS = HELD_ACTIVITY + 3
 
 
 @numba.njit(cache=True)
@@ -70,23 +72,27 @@ class Targets(NamedTuple):
     ankle_roll: np.ndarray  # (2,) int64
 
 
-@numba.njit(cache=True)
-def onset_ramp(t, onset_s):
-    """ρ(t) = smoothstep(t / onset) and its rate ρ' (1/s)."""
-    if onset_s <= 0 or t >= onset_s:
+@kernel
+def activity_ramp(activity, t):
+    """ρ(t) = smoothstep(a(t)) and its rate ρ' (1/s), a(t) = clip(a_0 + (t − t_0) / d, 0, 1)
+    the activity under the switch `activity` = (t_0 s, a_0, d s) (drake_cpg.cpg.activity): a
+    start at t = 0 over the onset, (0, 0, onset_s), is smoothstep(t / onset)."""
+    u = activity[1] + (t - activity[0]) / activity[2]
+    if u >= 1.0:
         return 1.0, 0.0
-    u = max(t / onset_s, 0.0)
-    return u * u * (3.0 - 2.0 * u), 6.0 * u * (1.0 - u) / onset_s
+    if u <= 0.0:
+        return 0.0, 0.0
+    return u * u * (3.0 - 2.0 * u), 6.0 * u * (1.0 - u) / activity[2]
 
 
 @kernel
-def layer_rhs_kernel(s, t, policy, weights, gyro, feet, yaw_cmd, feedback, onset_s,
+def layer_rhs_kernel(s, t, policy, weights, gyro, feet, yaw_cmd, feedback, activity,
                      frequency, oscillators, load, ds):
     """Writes ṡ, s = [x, y, ψ, g], into ds under gait weights `weights` (frequency: each
     gait's ω_g); returns the turn after heading feedback and its clip, and the turn's rate
     (module docstring)."""
     K = (s.shape[0] - 3) // 2
-    ramp = onset_ramp(t, onset_s)[0]
+    ramp = activity_ramp(activity, t)[0]
     # Rhythm frequency (the gaits' blended), with foot-loading entrainment, clipped to ±ω₀/2.
     blended = weights[0] * frequency[0]
     for g in range(1, frequency.shape[0]):
@@ -134,17 +140,17 @@ def layer_rhs_kernel(s, t, policy, weights, gyro, feet, yaw_cmd, feedback, onset
 
 
 @kernel
-def layer_targets_kernel(s, ds, turn, dturn, t, policy, weights, feedback, onset_s, targets,
+def layer_targets_kernel(s, ds, turn, dturn, t, policy, weights, feedback, activity, targets,
                          out):
     """Writes the motor targets q (25, rad) and their rates q̇ (25, rad/s) into out, at the
     state s whose rate is ds and turn (turn, dturn), the gaits' patterns blended by `weights`:
-    q̇ is the exact time derivative of q along the trajectory (the oscillators', the onset
+    q̇ is the exact time derivative of q along the trajectory (the oscillators', the activity
     ramp's, the heading-driven turn's, the filtered gyro's; inputs held between samples)."""
     K = (s.shape[0] - 3) // 2
     start, index, weight, offset = targets.start, targets.index, targets.weight, targets.offset
     hip_pitch, knee, ankle_pitch, ankle_roll = (targets.hip_pitch, targets.knee,
                                                 targets.ankle_pitch, targets.ankle_roll)
-    ramp, dramp = onset_ramp(t, onset_s)
+    ramp, dramp = activity_ramp(activity, t)
     gaits, n = offset.shape[0], offset.shape[1]
     # (amount, rate) of the taught pattern and of its mirror.
     zero = 0.0 * turn
@@ -193,8 +199,8 @@ def layer_targets_kernel(s, ds, turn, dturn, t, policy, weights, feedback, onset
 
 
 @kernel
-def layer_step_kernel(s, t, h, fresh, sampled, feedback, onset_s, frequency, oscillators,
-                      load, targets, s_next, out):
+def layer_step_kernel(s, t, h, fresh, sampled, feedback, frequency, oscillators, load,
+                      targets, s_next, out):
     """One step of the discrete layer (DiscreteCpgLayer, time_step h). s = [x, y, ψ, g, held
     inputs (held_inputs(G))]. `sampled`: the inputs were sampled at t (`fresh`, same layout),
     and held from now on. Heun's step of the layer from s at t, the inputs held over it, into
@@ -206,25 +212,27 @@ def layer_step_kernel(s, t, h, fresh, sampled, feedback, onset_s, frequency, osc
     inputs = fresh if sampled else held
     gyro, feet, yaw_cmd = inputs[:3], inputs[3:HELD_POLICY], inputs[HELD_YAW_RATE]
     policy, weights = inputs[HELD_POLICY:HELD_YAW_RATE], inputs[HELD_WEIGHTS:]
+    activity = inputs[HELD_ACTIVITY:HELD_WEIGHTS]
     k1 = np.empty_like(core)
     turn, dturn = layer_rhs_kernel(core, t, policy, weights, gyro, feet, yaw_cmd, feedback,
-                                   onset_s, frequency, oscillators, load, k1)
+                                   activity, frequency, oscillators, load, k1)
     if sampled:
         before = np.empty_like(core)
         held_policy, held_weights = held[HELD_POLICY:HELD_YAW_RATE], held[HELD_WEIGHTS:]
+        held_activity = held[HELD_ACTIVITY:HELD_WEIGHTS]
         turn, dturn = layer_rhs_kernel(core, t, held_policy, held_weights, held[:3],
                                        held[3:HELD_POLICY], held[HELD_YAW_RATE], feedback,
-                                       onset_s, frequency, oscillators, load, before)
+                                       held_activity, frequency, oscillators, load, before)
         layer_targets_kernel(core, before, turn, dturn, t, held_policy, held_weights, feedback,
-                             onset_s, targets, out)
+                             held_activity, targets, out)
     else:
-        layer_targets_kernel(core, k1, turn, dturn, t, policy, weights, feedback, onset_s,
+        layer_targets_kernel(core, k1, turn, dturn, t, policy, weights, feedback, activity,
                              targets, out)
     mid = np.empty_like(core)
     for i in range(n):
         mid[i] = core[i] + h * k1[i]
     k2 = np.empty_like(core)
-    layer_rhs_kernel(mid, t + h, policy, weights, gyro, feet, yaw_cmd, feedback, onset_s,
+    layer_rhs_kernel(mid, t + h, policy, weights, gyro, feet, yaw_cmd, feedback, activity,
                      frequency, oscillators, load, k2)
     for i in range(n):
         s_next[i] = core[i] + 0.5 * h * (k1[i] + k2[i])
@@ -233,8 +241,8 @@ def layer_step_kernel(s, t, h, fresh, sampled, feedback, onset_s, frequency, osc
 
 
 @kernel
-def layer_period_kernel(s, k0, h, steps, fresh, feedback, onset_s, frequency, oscillators,
-                        load, targets, s_next, period):
+def layer_period_kernel(s, k0, h, steps, fresh, feedback, frequency, oscillators, load,
+                        targets, s_next, period):
     """`steps` steps of layer_step_kernel from s at plant step k0 (time k0·h), the inputs
     sampled at the first (`fresh`) and held over the others: the discrete layer over one
     sensor period (DiscreteCpgLayer). Into s_next the state after them; into period a row per
@@ -246,7 +254,7 @@ def layer_period_kernel(s, k0, h, steps, fresh, feedback, onset_s, frequency, os
         a[i] = s[i]
     for j in range(steps):
         row = j * width
-        layer_step_kernel(a, (k0 + j) * h, h, fresh, j == 0, feedback, onset_s, frequency,
+        layer_step_kernel(a, (k0 + j) * h, h, fresh, j == 0, feedback, frequency,
                           oscillators, load, targets, b, period[row:row + width - 2])
         period[row + width - 2] = b[0]
         period[row + width - 1] = b[K]

@@ -197,26 +197,27 @@ def layer_state(r: LayerReadout, theta0: float = 0.0, psi: float = 0.0,
     return np.concatenate([xy.ravel(), [psi], g])
 
 
-def held_state(r: LayerReadout, policy, yaw_rate: float, weights) -> np.ndarray:
+def held_state(r: LayerReadout, policy, yaw_rate: float, weights, activity) -> np.ndarray:
     """The discrete layer's start state: the locked cycle, and the inputs held at t = 0 (silent
-    sensors, the policy, the yaw-rate command and the gait weights the run starts with)."""
-    return np.concatenate([layer_state(r), np.zeros(5), policy, [yaw_rate], weights])
+    sensors, the policy, the yaw-rate command, the activity switch and the gait weights the run
+    starts with)."""
+    return np.concatenate([layer_state(r), np.zeros(5), policy, [yaw_rate], activity, weights])
 
 
 def layer_rhs(r: LayerReadout, s, t: float, policy, weights, gyro, feet, yaw_cmd,
-              feedback: bool, onset_s: float):
+              feedback: bool, activity):
     """(ṡ, turn, turn rate) of the layer's state s = [x (K), y (K), ψ, g (2)] under gait
-    weights `weights` (G)."""
+    weights `weights` (G) and the activity switch `activity` (drake_cpg.cpg.activity)."""
     ds = np.empty_like(s)
     turn, dturn = layer_rhs_kernel(s, float(t), policy, weights, gyro, feet, yaw_cmd,
-                                   feedback, onset_s, r.frequency, r.oscillators, r.load, ds)
+                                   feedback, activity, r.frequency, r.oscillators, r.load, ds)
     return ds, turn, dturn
 
 
 def layer_targets(r: LayerReadout, s, ds, turn, dturn, t: float, policy, weights,
-                  feedback: bool, onset_s: float) -> np.ndarray:
+                  feedback: bool, activity) -> np.ndarray:
     """[q (25), q̇ (25)] at state s with rates (ds, turn, dturn) from layer_rhs."""
     out = np.empty(2 * len(MOTORS), dtype=s.dtype)
-    layer_targets_kernel(s, ds, turn, dturn, float(t), policy, weights, feedback, onset_s,
+    layer_targets_kernel(s, ds, turn, dturn, float(t), policy, weights, feedback, activity,
                          r.targets, out)
     return out
