@@ -14,7 +14,8 @@ from drake_cpg.cpg.persistence import load_network, packaged_networks
 from drake_cpg.cpg.policy import NAMES, Policy
 from drake_cpg.errors import InputError
 from drake_cpg.gait.params import BASIC_GAITS
-from drake_cpg.hldu.paths import PathSpec
+from drake_cpg.hldu.decision import HlduConfig
+from drake_cpg.hldu.paths import PathSpec, progress
 from drake_cpg.mlr.mapping import GaitFigures, default_turn
 from drake_cpg.nao.joints import MOTORS
 
@@ -60,6 +61,17 @@ def test_the_default_walk_has_no_continuous_state():
     # The Simulator then integrates nothing: no integrator stages, no derivative callbacks.
     built = MakeWalkingDiagram(WalkScenario())
     assert built.diagram.CreateDefaultContext().num_continuous_states() == 0
+
+
+def test_a_walk_without_a_stop_is_the_walk_from_before_start_and_stop():
+    # The figures of a 3 s walk at abd578d, before the CPG's activity could fall: the onset
+    # now driven by the activity switch (0, 0, onset_s), a change in its arithmetic or in the
+    # command's speed on an endless path shows here in the last digits.
+    r = run_walk(WalkScenario(simulation_duration=3.0), progress=False)
+    assert r.summary["distance_m"] == pytest.approx(0.4567823492686325, rel=1e-12)
+    assert r.summary["final_pose"] == pytest.approx(
+        [0.36549664789827535, -0.0029959921904099437, 0.02511834232803769], rel=1e-12)
+    assert r.summary["stop"] is None
 
 
 def test_same_walk_twice_is_identical():
@@ -131,6 +143,15 @@ def test_policy_file_reaches_the_cpg(tmp_path, capsys):
     (["--imu-noise", "nan"], "gyro noise must be finite"),
     (["--fsr-noise", "-1"], "FSR noise must be >= 0"),
     (["--sensor-delay-ms", "2.5"], "whole number of plant steps"),
+    (["--stop-at", "-1"], "stop time (hldu.stop_at_s) must be >= 0"),
+    (["--stop-at", "nan"], "stop time (hldu.stop_at_s) must be finite"),
+    (["--stop-at", "25"], "stop time (hldu.stop_at_s, --stop-at) 25 s is beyond the walk's "
+     "duration 20 s"),
+    (["--length", "0"], "path length must be > 0"),
+    (["--length", "-2"], "path length must be > 0"),
+    (["--length", "inf"], "path length must be finite"),
+    (["--path", "s-curve", "--length", "2"], "a length is for straight lines and arcs"),
+    (["--feedback", "vision", "--length", "2"], "a path length needs the ground-truth HLDU"),
 ])
 def test_bad_input_is_one_line_exit_2_and_no_output(tmp_path, capsys, args, message):
     png = tmp_path / "w.png"
@@ -231,6 +252,55 @@ def test_twenty_seconds_straight():
     assert not s["fell"]
     assert s["forward_speed_mps"] >= 0.15
     assert abs(s["lateral_drift_m"]) < 0.1 * s["distance_m"]
+
+
+SPLINE = [[0, 0], [0.8, 0.15], [1.6, -0.1], [2.3, 0.1]]  # 2.35 m: ends after ~15 s of walking
+
+
+@pytest.mark.slow
+def test_a_spline_walk_stops_on_its_end_and_stands():
+    # Issue 20's done-when: within 5 cm of the end, standing 2 s. An HLDU that never stopped
+    # walks past the end; one that stopped at the end (no run-on) overshoots by a step or more;
+    # an activity that did not fall keeps the robot stepping (no rest).
+    r = run_walk(WalkScenario(path=PathSpec(kind="spline", waypoints=SPLINE)), progress=False)
+    stop = r.summary["stop"]
+    assert stop["kind"] == "end" and not stop["fell_after"] and not r.summary["fell"]
+    assert stop["error_m"] < 0.05, stop  # measured 0.7 cm
+    assert stop["stood_s"] >= 2.0, stop
+    # Standing: the CPG's targets back at the posture the walk started in.
+    q = r.logs["desired_state"][:, :len(MOTORS)]
+    rest = r.logs.t >= stop["at_s"] + 1.0
+    np.testing.assert_allclose(q[rest].std(axis=0), 0.0, atol=2e-3)
+
+
+@pytest.mark.slow
+def test_a_speed_change_is_followed_and_the_walk_stops_on_the_end():
+    # 0.1 m/s, then 0.25 m/s from 0.6 m, over the basic gaits: the robot's speed over 1 s
+    # reaches 90 % of the new command within 2 s of it, without a fall, and it still stops on
+    # the end (decelerating with the command).
+    rows = [[0, 0, 0.1], [0.5, 0, 0.1], [0.6, 0, 0.25], [1.6, 0.2, 0.25], [2.6, 0, 0.25]]
+    scenario = WalkScenario(path=PathSpec(kind="spline", waypoints=rows),
+                            gaits=["slow", "default", "fast"])
+    r = run_walk(scenario, progress=False)
+    assert not r.summary["fell"]
+    t, speed = r.logs.t, r.logs["command"][:, 1]
+    reached = t[np.argmax(speed >= 0.25 - 1e-9)]
+    s = progress(scenario.path, r.logs["plant_state"][:, 4:6])
+    after = (t >= reached) & (t <= reached + 2.0)
+    window = round(1.0 / (t[1] - t[0]))
+    rate = (s[window:] - s[:-window]) / (t[window:] - t[:-window])
+    assert rate[after[window:]].max() >= 0.9 * 0.25  # measured: 0.265 m/s, 1.1 s after
+    stop = r.summary["stop"]
+    assert stop["error_m"] < 0.05 and stop["stood_s"] >= 2.0, stop  # measured 2.3 cm, 2.7 s
+
+
+@pytest.mark.slow
+def test_a_walk_stops_at_a_time_and_stands():
+    scenario = WalkScenario(hldu=HlduConfig(stop_at_s=12.0))
+    stop = run_walk(scenario, progress=False).summary["stop"]
+    assert stop["kind"] == "time" and stop["command_zero_s"] == pytest.approx(12.0, abs=0.02)
+    # It runs on about half a second at its speed (the activity's ramp down), no more.
+    assert 0.0 < stop["error_m"] < 0.15 and stop["stood_s"] >= 2.0, stop  # measured 8 cm
 
 
 @pytest.mark.slow

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from drake_cpg.errors import InputError
-from drake_cpg.hldu.decision import Hldu, HlduConfig, steer
+from drake_cpg.hldu.decision import SPEED_FILTER_S, Hldu, HlduConfig, steer, stop_speed
 from drake_cpg.hldu.paths import MIN_TURN_RADIUS_M, PathSpec
 
 LIMIT = 1.0 / MIN_TURN_RADIUS_M  # the tightest curvature the HLDU commands, 1/m
@@ -127,15 +127,75 @@ def test_perception_noise_depends_on_the_seed_and_the_step_only():
 def test_waypoint_speeds_are_commanded_where_the_robot_is():
     # A speed read by waypoint index instead of arc length, or the path's constant speed
     # instead of its waypoints', changes these. Along the x axis arc length is x.
+    # (No run-on allowance: the test walks 10 m/s, and the stop is another test's.)
     path = PathSpec(kind="spline", waypoints=[[0, 0, 0.1], [1, 0, 0.3], [3, 0, 0.2]])
-    hldu, context = _ground_truth(HlduConfig(), _pose(0.0, 0.0), path)
+    hldu, context = _ground_truth(HlduConfig(stop_coast_s=0.0), _pose(0.0, 0.0), path)
     assert hldu.command_output.Eval(context)[1] == pytest.approx(0.1)
     speeds = {}
     for x in np.arange(0.1, 3.55, 0.1):  # walked along: the HLDU tracks its progress
         hldu.nao_state_input.FixValue(context, _pose(x, 0.0))
         _update(hldu, context)
         speeds[round(x, 1)] = hldu.command_output.Eval(context)[1]
-    assert [speeds[x] for x in (0.5, 2.0, 3.5)] == pytest.approx([0.2, 0.25, 0.2], abs=1e-3)
+    assert [speeds[x] for x in (0.5, 2.0)] == pytest.approx([0.2, 0.25], abs=1e-3)
+    assert speeds[3.5] == 0.0  # past the end: stopped
     # The vision mode does not know how far along it is: refused, not the first speed kept.
     with pytest.raises(InputError, match="waypoint speeds need the ground-truth HLDU"):
         Hldu(path, HlduConfig(mode="vision"))
+
+
+def test_the_stop_profile_falls_monotonically_to_zero_at_the_end():
+    # A profile with a wrong sign, a square root of a negative distance (NaN past the end) or
+    # without the path's own cap would show.
+    remaining = np.linspace(2.0, -0.5, 501)
+    v = stop_speed(0.2, remaining, 0.1)
+    assert np.all(np.isfinite(v)) and np.all(np.diff(v) <= 0)
+    assert v[0] == 0.2 and np.all(v[remaining <= 0] == 0.0)
+    assert v[remaining > 1e-3].min() > 0
+    # Its kinematics: at d = v²/(2a) it reaches the path's speed.
+    assert stop_speed(0.3, 0.3**2 / (2 * 0.1), 0.1) == pytest.approx(0.3)
+
+
+def _walk_straight(config: HlduConfig, path: PathSpec, speed: float, seconds: float):
+    """The ground-truth HLDU as the robot walks the x axis at `speed` m/s: (t, x, v_cmd)."""
+    hldu, context = _ground_truth(config, _pose(0.0, 0.0), path)
+    rows = []
+    for k in range(round(seconds / config.period_s)):
+        t = k * config.period_s
+        context.SetTime(t)
+        x = min(speed * t, 2.0)  # and stops at x = 2 m
+        hldu.nao_state_input.FixValue(context, _pose(x, 0.0))
+        _update(hldu, context)
+        rows.append((t, x, hldu.command_output.Eval(context)[1]))
+    return np.array(rows)
+
+
+def test_the_command_falls_to_zero_a_run_on_before_the_end_and_stays_there():
+    # A robot walking at 0.2 m/s towards the end of a 2 m line: the command falls to 0 where
+    # the end is v̂ · stop_coast_s ahead (v̂ = 0.2 once the filter has settled), not at the
+    # end (an overshoot by the run-on), and stays 0 though the robot is then short of it.
+    config = HlduConfig(stop_coast_s=0.5)
+    t, x, v = _walk_straight(config, PathSpec(length=2.0), 0.2, 14.0).T
+    first = int(np.argmax(v == 0.0))
+    assert first > 0 and np.all(v[first:] == 0.0)
+    assert x[first] == pytest.approx(2.0 - 0.2 * 0.5, abs=0.01)
+    assert np.all(np.diff(v[:first]) <= 1e-12)  # it decelerated into the stop
+    assert v[round(2 * SPEED_FILTER_S / config.period_s)] == pytest.approx(0.2)
+    # An endless line: the path's speed all along, whatever the robot's progress.
+    _, _, endless = _walk_straight(config, PathSpec(), 0.2, 14.0).T
+    assert np.all(endless == 0.2)
+
+
+def test_the_command_falls_to_zero_at_the_stop_time_in_either_mode():
+    config = HlduConfig(stop_at_s=1.0)
+    t, _, v = _walk_straight(config, PathSpec(), 0.2, 2.0).T
+    assert np.all(v[t < 1.0] == 0.2) and np.all(v[t >= 1.0] == 0.0)
+    vision = Hldu(PathSpec(), HlduConfig(mode="vision", stop_at_s=0.5))
+    context = vision.CreateDefaultContext()
+    vision.path_estimate_input.FixValue(context, [0.0, 0.0, 0.0])
+    vision.path_lost_input.FixValue(context, [0.0])
+    context.SetTime(0.5)
+    _update(vision, context)
+    assert vision.command_output.Eval(context)[1] == 0.0
+    # A stop at 0 s: standing from the start.
+    assert Hldu(PathSpec(), HlduConfig(stop_at_s=0.0), STATE_SIZE).start_command(
+        PathSpec())[1] == 0.0

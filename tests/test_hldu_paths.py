@@ -258,6 +258,22 @@ def test_end_reached_and_length():
     assert sample(path, [L + 1.0]) == pytest.approx(end[None])  # clamped to the path
 
 
+def test_a_length_ends_a_straight_line_or_an_arc_and_nothing_else():
+    # The HLDU stops where path_length says: a length that only the spec kept (the cached
+    # geometry is endless) must reach it, and no other shape may take one.
+    for kind in ("straight", "arc"):
+        spec = PathSpec(kind, 1.0, length=2.5)
+        spec.validate()
+        assert path_length(spec) == 2.5 and path_length(make_path(spec)) == math.inf
+        assert list(end_reached(spec, [2.4, 2.5])) == [False, True]
+    with pytest.raises(InputError, match="a length is for straight lines and arcs"):
+        PathSpec("spline", waypoints=[[0, 0], [1, 0]], length=1.0).validate()
+    for bad, message in ((0.0, "must be > 0"), (-1.0, "must be > 0"),
+                         (math.nan, "must be finite")):
+        with pytest.raises(InputError, match=f"path length {message}"):
+            PathSpec(length=bad).validate()
+
+
 @pytest.mark.parametrize("path", PATHS[3:], ids=IDS[3:])
 def test_payoff_on_open_paths(path):
     """Walking the path at the commanded speed scores full precision and speed; at half the

@@ -173,3 +173,15 @@ def test_bad_grids_are_refused(fields, message):
 def test_the_mlr_refuses_figures_of_other_gaits_than_it_weighs():
     with pytest.raises(InputError, match="weighs 3 gait"):
         MlrPolicy(default_grid(GAITS, STIMULATION), GAITS[:2])
+
+
+def test_walk_follows_the_commanded_speed_not_the_curvature():
+    # The CPG's activity reads it: a walk signal taken from the curvature entry, or from the
+    # stimulation capped by a speed limit, would stop a robot on a straight path or start one
+    # told to stand.
+    mlr = MlrPolicy(default_knots(GAIT), GAIT)
+    context = mlr.CreateDefaultContext()
+    for command, walk in (([0.0, 0.2], 1.0), ([1.0, 0.0], 0.0), ([0.0, 1e-6], 1.0),
+                          ([-2.0, 0.0], 0.0)):
+        mlr.command_input.FixValue(context, command)
+        assert mlr.walk_output.Eval(context)[0] == walk, command

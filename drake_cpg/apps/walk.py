@@ -25,7 +25,8 @@ from pydrake.systems.analysis import SimulatorConfig
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Adder, ZeroOrderHold
 
-from drake_cpg.apps.walk_metrics import summarise_walk, vision_summary
+from drake_cpg.apps.walk_metrics import stop_summary, summarise_walk, vision_summary
+from drake_cpg.cpg.activity import GaitActivity
 from drake_cpg.cpg.balance import BalanceConfig, BalanceReflexes
 from drake_cpg.cpg.layer import ContinuousCpgLayer, DiscreteCpgLayer, MakeCpgLayer
 from drake_cpg.cpg.network import LcpgnnSet
@@ -94,8 +95,12 @@ class WalkScenario:
     # (packaged names or set files; docs/mlr.md, "Speed"), in place of cpg_network; empty:
     # cpg_network alone, whatever the speed. An `mlr` names its own (mlr.gaits).
     gaits: list[str] = field(default_factory=list)
-    # The gait's onset (s): the oscillations ramp up from the mean posture.
+    # The gait's onset (s): the oscillations ramp up from the mean posture when the commanded
+    # speed rises above 0 (at t = 0, unless the walk starts standing).
     onset_s: float = 1.0
+    # The gait's stop (s): the oscillations ramp down to the mean posture when the commanded
+    # speed falls to 0 (at the path's end, or hldu.stop_at_s; docs/hldu.md, "Start and stop").
+    stop_s: float = 1.0
     # Sample period of the sensors fed to the CPG (s): NAO reads them at 100 Hz.
     sensor_period_s: float = 0.01
     # The HLDU: ground truth or vision, its steering law (drake_cpg.hldu.decision).
@@ -121,11 +126,16 @@ class WalkScenario:
         self.world.validate(discrete=True)
         check_duration(self.simulation_duration, self.world.plant.time_step)
         require_finite("onset_s", self.onset_s, nonnegative=True, hi=60.0)
+        require_finite("stop_s", self.stop_s, nonnegative=True, hi=60.0)
         require_finite("sensor_period_s", self.sensor_period_s, positive=True, hi=0.1)
         require_finite("log_period_s", self.log_period_s, lo=1e-4, hi=1.0)
         self.llj.validate()
         self.path.validate()
         self.hldu.validate()
+        stop_at = self.hldu.stop_at_s
+        if stop_at is not None and stop_at > self.simulation_duration:
+            raise InputError(f"the stop time (hldu.stop_at_s, --stop-at) {stop_at:g} s is "
+                             f"beyond the walk's duration {self.simulation_duration:g} s")
         if self.camera_record and self.hldu.mode != "vision":
             raise InputError("a camera record needs the vision HLDU (--feedback vision)")
         self.policy.validate()
@@ -177,11 +187,12 @@ class WalkingDiagram:
     cpg: ContinuousCpgLayer | DiscreteCpgLayer
     mlr: MlrPolicy
     hldu: Hldu
+    activity: GaitActivity
     params: MlrParams  # the MLR the diagram was built with
     path: PathSpec  # and the path
     logs: Logs
-    # The continuous layer's holds: targets, policy, yaw rate, gait weights (the discrete one
-    # holds them).
+    # The continuous layer's holds: targets, policy, yaw rate, gait weights, activity (the
+    # discrete one holds them).
     holds: tuple[ZeroOrderHold, ...] | None = None
     camera: NaoCamera | None = None  # vision only
     vision: PathVision | None = None
@@ -212,14 +223,18 @@ class WalkingDiagram:
         mlr_context = self.mlr.GetMyMutableContextFromRoot(root_context)
         self.mlr.set_knots(mlr_context, params.matrix())
         self.hldu.set_path(self.hldu.GetMyMutableContextFromRoot(root_context), path)
-        policy, yaw_rate, weights = self.mlr.command_policy(
-            mlr_context, *self.hldu.start_command(path))
-        start = self.cpg.start_targets(policy, weights)
+        command = self.hldu.start_command(path)
+        policy, yaw_rate, weights = self.mlr.command_policy(mlr_context, *command)
+        walking = command[1] > 0
+        self.activity.set_start(self.activity.GetMyMutableContextFromRoot(root_context),
+                                walking)
+        activity = self.activity.start(walking)
+        start = self.cpg.start_targets(policy, weights, activity)
         if self.holds is None:
             self.cpg.SetStart(self.cpg.GetMyMutableContextFromRoot(root_context), policy,
-                              weights, yaw_rate)
+                              weights, yaw_rate, activity)
         else:
-            for hold, value in zip(self.holds, (start, policy, [yaw_rate], weights),
+            for hold, value in zip(self.holds, (start, policy, [yaw_rate], weights, activity),
                                    strict=True):
                 hold.SetVectorState(hold.GetMyMutableContextFromRoot(root_context), value)
         if self.noise is not None:
@@ -256,8 +271,13 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
     hldu = builder.AddNamedSystem("hldu", Hldu(path, config,
                                                nao.plant.num_multibody_states()))
     mlr = builder.AddNamedSystem("mlr", MlrPolicy(params, gaits))
+    start_command = hldu.start_command(path)
     start_policy, _, start_weights = mlr.command_policy(mlr.CreateDefaultContext(),
-                                                        *hldu.start_command(path))
+                                                        *start_command)
+    activity = builder.AddNamedSystem("activity", GaitActivity(
+        scenario.onset_s, scenario.stop_s, scenario.sensor_period_s, start_command[1] > 0))
+    builder.Connect(mlr.walk_output, activity.walk_input)
+    start_activity = activity.start(start_command[1] > 0)
     cpg = builder.AddNamedSystem("cpg", MakeCpgLayer(
         nets, scenario.feedback_pathways, scenario.onset_s,
         time_step=time_step if scenario.cpg_discrete else 0.0,
@@ -293,7 +313,9 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
                                   ("yaw_rate_hold", mlr.yaw_rate_command_output,
                                    cpg.yaw_rate_command_input),
                                   ("gait_weights_hold", mlr.gait_weights_output,
-                                   cpg.gait_weights_input)):
+                                   cpg.gait_weights_input),
+                                  ("activity_hold", activity.activity_output,
+                                   cpg.activity_input)):
         if scenario.cpg_discrete:
             builder.Connect(port, cpg_input)
             continue
@@ -328,13 +350,14 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
     logs = AddNaoLogs(builder, nao, sensors, targets, scenario.log_period_s,
                       rhythm_phase=cpg.rhythm_phase_output, **extra)
     # Start in the posture the CPG commands at t = 0 (its offsets, before the onset).
-    start = cpg.start_targets(start_policy, start_weights)
+    start = cpg.start_targets(start_policy, start_weights, start_activity)
     set_default_stance(nao.plant, nao.model, dict(zip(MOTORS, start[:len(MOTORS)],
                                                       strict=True)))
-    return WalkingDiagram(builder.Build(), nao, cpg, mlr, hldu, params, path, logs,
+    return WalkingDiagram(builder.Build(), nao, cpg, mlr, hldu, activity, params, path, logs,
                           None if scenario.cpg_discrete else tuple(
                               holds[n] for n in ("command_hold", "policy_hold",
-                                                 "yaw_rate_hold", "gait_weights_hold")),
+                                                 "yaw_rate_hold", "gait_weights_hold",
+                                                 "activity_hold")),
                           camera, vision, noise,
                           scenario.sensor_noise.seed)
 
@@ -366,6 +389,8 @@ def walk_summary(scenario: WalkScenario, built: WalkingDiagram, policy: Policy, 
     summary = summarise_walk(logs, scenario.path, scenario.simulation_duration, wall,
                              scenario.payoff, settle_s=settle_s)
     summary["policy"] = dataclasses.asdict(policy)
+    summary["stop"] = stop_summary(logs, scenario.path, scenario.hldu.stop_at_s,
+                                   scenario.hldu.period_s)
     if built.vision is not None:
         frames, render_s, processing_s = (a - b for a, b in zip(built.vision_counters(),
                                                                 counters_before, strict=True))

@@ -1,4 +1,5 @@
-"""What a walking run achieved, from its logs: pose, distance, speed, path error, payoff."""
+"""What a walking run achieved, from its logs: pose, distance, speed, path error, payoff, and
+where it stopped."""
 
 import math
 
@@ -9,6 +10,7 @@ from drake_cpg.hldu.paths import (
     fit_circle,
     heading_error,
     lateral_error,
+    path_length,
     progress,
     sample,
 )
@@ -18,6 +20,10 @@ from drake_cpg.nao.world import GRAVITY
 from drake_cpg.sim.metrics import fall_time, torso_pose
 from drake_cpg.sim.runtime import RunLogs
 from drake_cpg.sim.viz import save_figure
+
+# The torso is at rest once it stays this close to where it ends (m): more than its sway in a
+# stand (millimetres), less than a step.
+REST_RADIUS_M = 0.01
 
 
 def summarise_walk(logs: RunLogs, path: PathSpec, duration: float, wall: float,
@@ -54,6 +60,46 @@ def summarise_walk(logs: RunLogs, path: PathSpec, duration: float, wall: float,
         "max_velocity_ratio": motor_velocity_ratio(logs["estimated_state"][:, len(MOTORS):]),
         "overspeed": overspeed(logs.t, logs["estimated_state"][:, len(MOTORS):]),
         "realtime_factor": float(duration / wall) if wall > 0 else math.inf,
+    }
+
+
+def stop_summary(logs: RunLogs, path: PathSpec, stop_at_s: float | None = None,
+                 period_s: float = 0.01) -> dict | None:
+    """Where the robot stopped against where it should have, once the HLDU's commanded speed
+    fell to 0 (None if it never did):
+
+    - kind: "time" if it fell at `stop_at_s` (within the HLDU's `period_s`), else "end" (the
+      path's end);
+    - commanded_xy (m): the path's end, or the torso's position when the command fell;
+    - stopped_xy (m): the torso's position at the end of the run, or at its fall;
+    - error_m: their distance; command_zero_s: when the command fell;
+    - at_s: when the torso came to rest (within REST_RADIUS_M of stopped_xy from then on);
+      stood_s: how long it stood from then (to the end of the run, or the fall);
+    - fell_after: whether it fell after the command fell.
+    """
+    t, state = logs.t, logs["plant_state"]
+    zero = np.flatnonzero(logs["command"][:, 1] <= 0.0)
+    if not zero.size:
+        return None
+    i = int(zero[0])
+    xy = torso_pose(state)[:, :2]
+    fell_at = fall_time(t, state)
+    last = int(np.searchsorted(t, fell_at)) if fell_at is not None else len(t) - 1
+    last = max(last, i)
+    at_end = stop_at_s is None or t[i] < stop_at_s - period_s
+    commanded = sample(path, [path_length(path)])[0] if at_end else xy[i]
+    stopped = xy[last]
+    away = np.flatnonzero(np.linalg.norm(xy[i:last + 1] - stopped, axis=1) > REST_RADIUS_M)
+    rest = i + (int(away[-1]) + 1 if away.size else 0)
+    return {
+        "kind": "end" if at_end else "time",
+        "commanded_xy": [float(v) for v in commanded],
+        "stopped_xy": [float(v) for v in stopped],
+        "error_m": float(np.linalg.norm(stopped - commanded)),
+        "command_zero_s": float(t[i]),
+        "at_s": float(t[rest]),
+        "stood_s": float(t[last] - t[rest]),
+        "fell_after": fell_at is not None and fell_at >= t[i],
     }
 
 

@@ -57,6 +57,11 @@ SHORTHANDS = (
               f"{MIN_TURN_RADIUS_M:g})", {"type": float, "metavar": "R"}),
     Shorthand("--turn", ("path.turn",), "arc direction, an s-curve's first turn (default "
               "left)", {"choices": ("left", "right")}),
+    Shorthand("--length", ("path.length",), "where a straight line or an arc ends, m (> 0): "
+              "the robot stops there and stands", {"type": float, "metavar": "L"}),
+    Shorthand("--stop-at", ("hldu.stop_at_s",), "the commanded speed falls to 0 at this time, "
+              "s (0 to the duration): the robot stops and stands",
+              {"type": float, "metavar": "S"}),
     Shorthand("--speed", ("path.speed",), "commanded speed, m/s: the payoff's, and with "
               "--gaits what the MLR walks", {"type": float, "metavar": "V"}),
     Shorthand("--policy", ("policy", "mlr"), "a policy vector (drake_cpg.cpg.policy: the "

@@ -12,6 +12,22 @@ point. For small errors e_y'' + v k_ψ e_y' + v² k_y e_y = 0: at v ≈ 0.17 m/s
 (k_y = 4 1/m², k_ψ = 3 1/m) give a natural frequency of 0.34 rad/s, damping 0.75. With both
 gains 0 the command is the path's own curvature, as training needs it (drake_cpg.apps.train).
 
+Stopping (docs/hldu.md, "Start and stop"). The commanded speed is the path's where the robot
+is, v_path(s), except near the end of a path that has one (length L, paths.path_length) and
+after `stop_at_s`:
+
+    d = L − s − v̂ · stop_coast_s                 the distance left to stop in
+    v_cmd = min(v_path(s), sqrt(2 a d))           decelerating at a (stop_deceleration)
+    v_cmd = 0  from the first update where d <= 0, or t >= stop_at_s, on
+
+with v̂ the robot's progress rate, ds/dt low-passed over SPEED_FILTER_S: the robot runs on for
+about v̂ · stop_coast_s after the command falls to 0 (its CPG's activity ramps down,
+drake_cpg.cpg.activity), so the command falls that far before the end. A robot whose gait
+follows the commanded speed (several basic gaits, drake_cpg.mlr) slows down with it and runs
+on little; one whose gait does not (one CPG) walks on at its speed to the stop. Either way the
+command falls to 0 continuously. Once zero, it stays zero (the robot stands). Only the
+ground-truth HLDU knows s: the vision HLDU stops at stop_at_s only.
+
 Modes:
 - "ground-truth": the torso's pose from the plant (optionally with Gaussian noise, seeded,
   a function of the seed and the step only), the path's geometry from drake_cpg.hldu.paths.
@@ -25,7 +41,7 @@ Modes:
 | nao_state (input, ground-truth) | plant's | m, quaternion | the plant's state |
 | path_estimate (input, vision) | 3 | m, rad, 1/m | e_y, e_ψ, κ_ahead as seen |
 | path_lost (input, vision) | 1 | 0/1 | no path in the vision's memory |
-| command (output) | 2 | 1/m, m/s | κ_cmd, the path's commanded speed where the robot is |
+| command (output) | 2 | 1/m, m/s | κ_cmd, v_cmd (the path's speed where the robot is, or 0: stop) |
 | path_errors (output) | 3 | m, rad, 0/1 | e_y, e_ψ as the HLDU perceives them, lost |
 """
 
@@ -46,6 +62,9 @@ from drake_cpg.nao.camera import CameraConfig
 from drake_cpg.sim.metrics import torso_yaw
 
 MODES = ("ground-truth", "vision")
+# Time constant (s) of the low-pass on the progress rate: two gait cycles, over which the
+# torso's forward sway within a step averages out.
+SPEED_FILTER_S = 1.0
 
 
 @dataclass
@@ -64,6 +83,14 @@ class HlduConfig:
     heading_noise_rad: float = 0.0  # rad
     seed: int = 0  # of that noise
     search_curvature: float = 1.5  # 1/m, the turn while the path is out of view
+    # The commanded speed falls to 0 from this time on (s): the robot stops and stands; none:
+    # only at the path's end, if it has one.
+    stop_at_s: float | None = None
+    # The deceleration the command asks for towards the path's end, m/s² (module docstring).
+    stop_deceleration: float = 0.1
+    # How long the robot runs on at its speed after the command falls to 0, s: the command
+    # falls that far ahead of the end (measured: docs/hldu.md, "Start and stop").
+    stop_coast_s: float = 0.5
     camera: CameraConfig = field(default_factory=CameraConfig)
     vision: VisionConfig = field(default_factory=VisionConfig)
 
@@ -77,6 +104,10 @@ class HlduConfig:
         require_finite("hldu.period_s", self.period_s, positive=True, hi=1.0)
         require_finite("hldu.search_curvature", self.search_curvature, nonnegative=True,
                        hi=MAX_CURVATURE)
+        if self.stop_at_s is not None:
+            require_finite("the stop time (hldu.stop_at_s)", self.stop_at_s, nonnegative=True)
+        require_finite("hldu.stop_deceleration", self.stop_deceleration, positive=True, hi=10.0)
+        require_finite("hldu.stop_coast_s", self.stop_coast_s, nonnegative=True, hi=10.0)
         require_int("hldu.seed", self.seed)
         self.camera.validate()
         self.vision.validate()
@@ -89,12 +120,43 @@ def steer(curvature_ahead: float, lateral: float, heading: float, config: HlduCo
     return min(max(float(k), -MAX_CURVATURE), MAX_CURVATURE)
 
 
+def stop_speed(path_speed, remaining_m, deceleration: float) -> np.ndarray:
+    """The speed (m/s) commanded `remaining_m` (m) before the end of a path whose own speed is
+    `path_speed` (m/s), decelerating at `deceleration` (m/s²): min(v_path, sqrt(2 a d)), 0 at
+    and past the end (module docstring)."""
+    d = np.maximum(np.asarray(remaining_m, dtype=float), 0.0)
+    return np.minimum(path_speed, np.sqrt(2.0 * deceleration * d))
+
+
 class _Path:
     """A path and its geometry, as the HLDU's parameter holds them."""
 
     def __init__(self, spec: paths.PathSpec):
         spec.validate()
         self.spec, self.geometry = spec, paths.make_path(spec)
+        self.length = paths.path_length(spec)
+
+    def left(self, s: float, speed: float, config: HlduConfig) -> float:
+        """d (m) at progress s (m) and progress rate `speed` (m/s): inf where the HLDU does
+        not stop at an end (none, or vision: s unknown)."""
+        if self.length == np.inf or config.mode != "ground-truth":
+            return np.inf
+        return self.length - s - max(speed, 0.0) * config.stop_coast_s
+
+    def speed(self, s: float, speed: float, stopped: bool, config: HlduConfig) -> float:
+        """v_cmd at progress s (m) and rate `speed` (m/s), once the stop is commanded
+        (`stopped`) or not."""
+        if stopped:
+            return 0.0
+        v = float(paths.command_speed(self.spec, [s])[0])
+        left = self.left(s, speed, config)
+        return v if left == np.inf else float(stop_speed(v, left, config.stop_deceleration))
+
+    def stops(self, s: float, speed: float, t: float, config: HlduConfig) -> bool:
+        """Whether the stop is due at progress s (m), progress rate `speed` (m/s), time t."""
+        if config.stop_at_s is not None and t >= config.stop_at_s:
+            return True
+        return self.left(s, speed, config) <= 0.0
 
 
 class Hldu(LeafSystem):
@@ -106,7 +168,8 @@ class Hldu(LeafSystem):
         self._check_speeds(path)
         # The path is a parameter: a run sets another one in its context (set_path).
         self._path_index = self.DeclareAbstractParameter(AbstractValue.Make(_Path(path)))
-        # State: [κ_cmd, e_y, e_ψ, lost, progress s (m), step].
+        # State: [κ_cmd, e_y, e_ψ, lost, progress s (m), step, progress rate v̂ (m/s),
+        # stopped (0/1: the command is 0 from now on)].
         self._state = self.DeclareDiscreteState(self.start_state(path))
         if config.mode == "ground-truth":
             if plant_state_size <= 0:
@@ -123,19 +186,28 @@ class Hldu(LeafSystem):
             "path_errors", 3, self.CalcErrors, ticket)
 
     def _check_speeds(self, path: paths.PathSpec) -> None:
-        if self.config.mode == "vision" and paths.has_speed_profile(path):
+        if self.config.mode != "vision":
+            return
+        if paths.has_speed_profile(path):
             raise InputError("waypoint speeds need the ground-truth HLDU: the vision mode does "
+                             "not track how far along the path the robot is")
+        if path.length is not None:
+            raise InputError("a path length needs the ground-truth HLDU: the vision mode does "
                              "not track how far along the path the robot is")
 
     def start_state(self, path: paths.PathSpec) -> np.ndarray:
-        """The state at t = 0 on `path`: κ_cmd its curvature ahead of the start pose."""
-        ahead = paths.curvature_ahead(_Path(path).geometry, np.zeros((1, 2)),
-                                      self.config.lookahead_m)[0]
-        return np.array([np.clip(ahead, -MAX_CURVATURE, MAX_CURVATURE), 0, 0, 0, 0, 0])
+        """The state at t = 0 on `path`: κ_cmd its curvature ahead of the start pose, stopped
+        if the stop is due at once."""
+        p = _Path(path)
+        ahead = paths.curvature_ahead(p.geometry, np.zeros((1, 2)), self.config.lookahead_m)[0]
+        stopped = float(p.stops(0.0, 0.0, 0.0, self.config))
+        return np.array([np.clip(ahead, -MAX_CURVATURE, MAX_CURVATURE), 0, 0, 0, 0, 0, 0,
+                         stopped])
 
     def start_command(self, path: paths.PathSpec) -> tuple[float, float]:
         """The command at t = 0 on `path`: (κ_cmd 1/m, speed m/s)."""
-        return float(self.start_state(path)[0]), float(paths.command_speed(path, [0.0])[0])
+        state = self.start_state(path)
+        return float(state[0]), _Path(path).speed(0.0, 0.0, bool(state[-1]), self.config)
 
     def path(self, context) -> paths.PathSpec:
         return context.get_abstract_parameter(self._path_index).get_value().spec
@@ -148,10 +220,11 @@ class Hldu(LeafSystem):
 
     def Update(self, context, discrete_state):
         c = self.config
-        kappa, last_lateral, last_heading, _, s, step = \
+        kappa, last_lateral, last_heading, _, s, step, speed, stopped = \
             context.get_discrete_state(self._state).get_value()
+        path = context.get_abstract_parameter(self._path_index).get_value()
         if c.mode == "ground-truth":
-            geometry = context.get_abstract_parameter(self._path_index).get_value().geometry
+            geometry, last_s = path.geometry, s
             state = self.nao_state_input.Eval(context)
             xy, yaw = np.array([state[4], state[5]]), float(torso_yaw(state))
             s, lateral, heading, ahead = (float(v[0]) for v in paths.path_errors(
@@ -163,6 +236,7 @@ class Hldu(LeafSystem):
                 heading += c.heading_noise_rad * noise[1]
             lost = 0.0
             kappa = steer(ahead, lateral, heading, c)
+            speed += (c.period_s / SPEED_FILTER_S) * ((s - last_s) / c.period_s - speed)
         else:
             lateral, heading, ahead = self.path_estimate_input.Eval(context)
             lost = float(self.path_lost_input.Eval(context)[0] > 0.5)
@@ -171,11 +245,14 @@ class Hldu(LeafSystem):
                 kappa, lateral, heading = side * c.search_curvature, last_lateral, last_heading
             else:
                 kappa = steer(ahead, lateral, heading, c)
-        discrete_state.set_value(self._state, [kappa, lateral, heading, lost, s, step + 1])
+        stopped = float(stopped or path.stops(s, speed, context.get_time(), c))
+        discrete_state.set_value(self._state, [kappa, lateral, heading, lost, s, step + 1,
+                                               speed, stopped])
 
     def CalcCommand(self, context, output):
-        kappa, *_, s, _ = context.get_discrete_state(self._state).get_value()
-        output.SetFromVector([kappa, paths.command_speed(self.path(context), [s])[0]])
+        kappa, *_, s, _, speed, stopped = context.get_discrete_state(self._state).get_value()
+        path = context.get_abstract_parameter(self._path_index).get_value()
+        output.SetFromVector([kappa, path.speed(s, speed, bool(stopped), self.config)])
 
     def CalcErrors(self, context, output):
         output.SetFromVector(context.get_discrete_state(self._state).get_value()[1:4])

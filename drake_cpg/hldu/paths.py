@@ -4,8 +4,8 @@ Every path starts at the origin heading +x (the robot's start pose):
 
 | kind       | shape                                                         | length (m)     |
 |------------|---------------------------------------------------------------|----------------|
-| `straight` | the x axis                                                    | inf            |
-| `arc`      | circle of `radius` tangent to +x at the origin, `turn` side   | inf (laps)     |
+| `straight` | the x axis                                                    | inf, `length`  |
+| `arc`      | circle of `radius` tangent to +x at the origin, `turn` side   | inf, `length`  |
 | `s-curve`  | arc of `radius` turning `turn` by `arc_angle`, then back      | 2·angle·radius |
 | `spline`   | C2 cubic through `waypoints` (the first (0, 0)) leaving along +x | its own     |
 
@@ -26,7 +26,7 @@ either, and arrays: arc lengths s (N,) m from the start, positions xy (N, 2) m, 
 | `path_errors(path, xy, yaw, d, near=None)` | s, lateral, heading, curvature ahead, one search |
 | `path_heading(path, s)`                   | tangent heading (N,) rad, continuous in s       |
 | `sample(path, s)`                         | path points (N, 2) m                            |
-| `path_length(path)`                       | m; inf for straight and arc                     |
+| `path_length(path)`                       | m; inf for straight and arc without a length    |
 | `end_reached(path, s)`                    | s at the end (N,) bool                          |
 | `fit_circle(xy)`                          | centre (2,) m, radius m                         |
 | `command_speed(spec, s)`, `top_speed(spec)` | commanded speed (N,) m/s at arc lengths s; its top |
@@ -80,10 +80,19 @@ class PathSpec:
     # spline: [[x, y], ...] m, the first one the start [0, 0] (required, not added); or
     # [[x, y, v], ...] with the commanded speed v (m/s) at each waypoint, instead of `speed`.
     waypoints: list[list[float]] = field(default_factory=list)
+    # straight, arc: where the path ends, m of arc length from the start (the robot stops
+    # there, docs/hldu.md "Start and stop"); none: it goes on for ever. An s-curve or a spline
+    # ends where its shape does.
+    length: float | None = None
 
     def validate(self) -> None:
         make_path(self)
         require_finite("speed", self.speed, positive=True, hi=2.0)
+        if self.length is not None:
+            if self.kind not in ("straight", "arc"):
+                raise InputError(f"a length is given but a {self.kind} path ends where its "
+                                 "shape does (a length is for straight lines and arcs)")
+            require_finite("path length", self.length, positive=True)
 
     @property
     def curvature(self) -> float:
@@ -312,14 +321,17 @@ def sample(path, s) -> np.ndarray:
 
 
 def path_length(path) -> float:
-    """Length (m); inf for straight lines and arcs."""
+    """Length (m): a straight line's or an arc's `length` (inf without one; their geometry's
+    is always inf), an s-curve's or a spline's own."""
+    if isinstance(path, PathSpec) and path.length is not None:
+        return float(path.length)
     return _geometry(path).length
 
 
 def end_reached(path, s, margin: float = 1e-6) -> np.ndarray:
-    """Whether arc lengths s are within `margin` m of the end (never, on straight lines and
-    arcs)."""
-    return _s(s) >= _geometry(path).length - margin
+    """Whether arc lengths s are within `margin` m of the end (path_length; never on
+    straight lines and arcs without a length)."""
+    return _s(s) >= path_length(path) - margin
 
 
 def fit_circle(xy) -> tuple[np.ndarray, float]:

@@ -22,6 +22,7 @@ speed. The gait weights u come from σ (drake_cpg.mlr.mapping.gait_weights):
 | policy (output) | 11 | cpg.policy table | the policy vector at (κ, σ) |
 | yaw_rate_command (output) | 1 | rad/s | ω_cmd |
 | gait_weights (output) | gaits | – | u, slow to fast, summing to 1 |
+| walk (output) | 1 | 0/1 | 1 while v_cmd > 0: the CPG layer walks, else it comes to a stand |
 
 The knot policies are the system's numeric parameter, so a rollout sets them in a fresh
 context instead of rebuilding (`set_knots`). `default_knots` gives the hand-designed mapping of
@@ -257,6 +258,8 @@ class MlrPolicy(LeafSystem):
             "yaw_rate_command", 1, self.CalcYawRate, ticket)
         self.gait_weights_output = self.DeclareVectorOutputPort(
             "gait_weights", len(self.gaits), self.CalcGaitWeights, ticket)
+        self.walk_output = self.DeclareVectorOutputPort(
+            "walk", 1, self.CalcWalk, {self.command_input.ticket()})
 
     def knots(self, context) -> np.ndarray:
         """(rows · curvature knots, 11), speed-major."""
@@ -292,3 +295,6 @@ class MlrPolicy(LeafSystem):
 
     def CalcGaitWeights(self, context, output):
         output.SetFromVector(self._command_cache.Eval(context)[2])
+
+    def CalcWalk(self, context, output):
+        output.SetFromVector([float(self.command_input.Eval(context)[1] > 0)])
