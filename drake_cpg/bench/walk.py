@@ -105,6 +105,7 @@ def layer_cost_section(quick: bool, gaits: tuple[str, ...] = ("default",)) -> Se
     (warm caches: inside the walk every call costs about twice as much), for a layer of the
     packaged `gaits` (their weights equal)."""
     from drake_cpg.cpg.layer_kernels import (
+        activity_ramp,
         held_inputs,
         layer_period_kernel,
         layer_rhs_kernel,
@@ -130,6 +131,8 @@ def layer_cost_section(quick: bool, gaits: tuple[str, ...] = ("default",)) -> Se
     full = held_state(r, policy, 0.05, weights, activity)
     steps = round(discrete.sensor_period / discrete.time_step)
     kernels = {
+        "the activity ramp ρ and its rate (activity_ramp)": lambda: activity_ramp.compiled(
+            activity, 0.5),
         "right-hand side (layer_rhs_kernel)": lambda: layer_rhs_kernel.compiled(
             s, 2.0, *args, ds),
         "targets and their rates (layer_targets_kernel)": lambda: layer_targets_kernel.compiled(
