@@ -14,8 +14,9 @@ Default: {}
 # One of everything the walk offers: NAO's camera steering it along a spline, noisy and
 # delayed IMU and FSR readings, the balance reflexes with the CoP reflex on, rough ground on a
 # slope, a push from the right, the continuous CPG layer integrated by the Simulator, a
-# per-motor PID override, a policy of its own and other payoff weights. (`camera_record`, a
-# folder of the camera's frames, is left out: a smoke run should write nothing.)
+# per-motor PID override, a policy and a stop ramp of its own and other payoff weights.
+# (`camera_record`, a folder of the camera's frames, is left out: a smoke run should write
+# nothing.)
 OneOfEverything:
   simulation_duration: 4.0
   log_period_s: 0.02
@@ -40,6 +41,7 @@ OneOfEverything:
                  seed: 3}
   cpg_discrete: false
   onset_s: 1.0
+  stop_s: 0.8
   hldu:
     mode: vision
     search_curvature: 1.5

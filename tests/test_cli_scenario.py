@@ -80,6 +80,7 @@ WALK_FLAGS = [
      "{path: {kind: s-curve, radius: 0.8, turn: right, speed: 0.15}}"),
     (["--path", "spline", "--waypoints", "{waypoints}"],
      "{path: {kind: spline, waypoints: [[0, 0], [1, 0.25]]}}"),
+    (["--length", "2.5", "--stop-at", "12"], "{path: {length: 2.5}, hldu: {stop_at_s: 12}}"),
     (["--set", "turn=0.25", "--set", "knee_bend=0.05"],
      "{policy: {turn: 0.25, knee_bend: 0.05}}"),
     (["--policy", "{policy}", "--set", "knee_bend=0.05"],
