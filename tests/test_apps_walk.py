@@ -49,9 +49,11 @@ def test_short_walk_goes_forward():
 
 def test_discrete_cpg_walks_exactly_as_the_continuous_one():
     # The discrete layer is the continuous one behind its holds, one update per plant step:
-    # the robot must not tell them apart.
-    a = run_walk(WalkScenario(simulation_duration=2.0, cpg_discrete=False))
-    b = run_walk(WalkScenario(simulation_duration=2.0, cpg_discrete=True))
+    # the robot must not tell them apart, through a stop either (the activity's hold).
+    stop = {"hldu": HlduConfig(stop_at_s=1.5), "stop_s": 0.4}
+    a = run_walk(WalkScenario(simulation_duration=2.0, cpg_discrete=False, **stop))
+    b = run_walk(WalkScenario(simulation_duration=2.0, cpg_discrete=True, **stop))
+    assert a.summary["stop"]["command_zero_s"] == pytest.approx(1.5, abs=0.02)
     for name in ("desired_state", "plant_state"):
         np.testing.assert_allclose(b.logs[name], a.logs[name], rtol=0, atol=1e-9)
     assert a.logs["desired_state"][:, :25].std(axis=0).max() > 0.05  # it walked

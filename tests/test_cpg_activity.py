@@ -21,6 +21,8 @@ def test_a_start_at_zero_is_the_onset_ramp_to_the_last_bit():
     # No onset: walking from the first instant; standing: no oscillation at all.
     assert activity_ramp.compiled(start_switch(True, 0.0, 1.0), 0.0) == (1.0, 0.0)
     assert activity_ramp.compiled(start_switch(False, 1.0, 1.0), 5.0) == (0.0, 0.0)
+    # A hold's zeros before its first sample: standing, not a division by zero.
+    assert activity_ramp.compiled(np.zeros(3), 0.2) == (0.0, 0.0)
 
 
 def test_a_stop_falls_from_where_the_activity_was_and_a_restart_resumes_there():

@@ -11,7 +11,7 @@ posture terms, where a walk starts. The course of a is carried by its latest swi
 |---:|---|---|
 | 0 | t_0, when the latest start or stop began | s |
 | 1 | a_0, the activity then | – |
-| 2 | d, the ramp's signed duration: +onset_s rising, −stop_s falling (±inf: a jump) | s |
+| 2 | d, the ramp's signed duration: +onset_s up, −stop_s down (±inf: a jump; 0: a stays a_0) | s |
 
 so that a(t) = clip(a_0 + (t − t_0) / d, 0, 1) at any t, the same in the continuous and the
 discrete layer whatever their steps. A walk that starts at t = 0 has the switch
@@ -37,7 +37,7 @@ def start_switch(walking: bool, onset_s: float, stop_s: float, t: float = 0.0) -
 def activity_level(switch, t: float) -> float:
     """a(t) under `switch` (module docstring)."""
     t0, a0, d = (float(v) for v in switch)
-    return min(max(a0 + (t - t0) / d, 0.0), 1.0)
+    return min(max(a0 if d == 0 else a0 + (t - t0) / d, 0.0), 1.0)
 
 
 def switch_at(switch, t: float, walking: bool, onset_s: float, stop_s: float) -> np.ndarray:

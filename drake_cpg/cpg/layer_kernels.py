@@ -76,8 +76,9 @@ class Targets(NamedTuple):
 def activity_ramp(activity, t):
     """ρ(t) = smoothstep(a(t)) and its rate ρ' (1/s), a(t) = clip(a_0 + (t − t_0) / d, 0, 1)
     the activity under the switch `activity` = (t_0 s, a_0, d s) (drake_cpg.cpg.activity): a
-    start at t = 0 over the onset, (0, 0, onset_s), is smoothstep(t / onset)."""
-    u = activity[1] + (t - activity[0]) / activity[2]
+    start at t = 0 over the onset, (0, 0, onset_s), is smoothstep(t / onset). d = 0 (the
+    zeros of a hold before its first sample) keeps a_0."""
+    u = activity[1] if activity[2] == 0.0 else activity[1] + (t - activity[0]) / activity[2]
     if u >= 1.0:
         return 1.0, 0.0
     if u <= 0.0:
