@@ -24,7 +24,7 @@ from drake_cpg.hldu.paths import PathSpec
 from drake_cpg.mlr.mapping import GaitFigures
 from drake_cpg.mlr.system import default_grid, default_knots
 
-SCENARIO = WalkScenario(simulation_duration=1.5)
+SCENARIO = WalkScenario(simulation_duration=1.5, cpg_network="default")  # the episodes' one CPG
 GAIT = GaitFigures.of(load_network())
 ARC_POLICY = Policy(knee_bend=0.05, step_amplitude=1.1)
 ARC = Episode(default_knots(GAIT, ARC_POLICY), PathSpec(kind="arc", radius=1.0))
@@ -39,7 +39,7 @@ def _same(a, b):
 
 
 def test_a_reset_run_is_a_fresh_run_whatever_ran_before():
-    fresh = run_walk(WalkScenario(simulation_duration=1.5, policy=ARC_POLICY, path=ARC.path))
+    fresh = run_walk(dataclasses.replace(SCENARIO, policy=ARC_POLICY, path=ARC.path))
     runner = WalkRunner(SCENARIO)
     first = runner.run(ARC)
     runner.run(STRAIGHT)  # another policy, posture and path in between

@@ -129,9 +129,10 @@ def test_a_one_speed_init_stands_at_every_speed():
         for speed in (0.05, 0.12, 0.17, 0.3):
             assert init.policy_vector(kappa, speed) == pytest.approx(
                 old.policy_vector(kappa, speed), abs=1e-12)
-    # One speed, one gait: the file is the init as it is.
-    one = _over_speeds(speeds=[0.2], init=str(DATA / "policy.yaml"))
-    assert initial_mlr(one, gait_figures(one)) == old
+    # One speed on one CPG: the file is the init as it is.
+    one = TrainConfig(curvatures=[0.0, 1.0, -1.0], init=str(DATA / "policy.yaml"))
+    one.episode.cpg_network = "default"
+    assert initial_mlr(one.validate(), gait_figures(one)) == old
 
 
 def test_a_checkpoint_of_train_before_speeds_is_refused_and_nothing_changes(tmp_path, capsys):
@@ -185,8 +186,10 @@ def _result(total):
 
 
 def test_the_trained_mlr_keeps_a_knots_initial_policy_unless_a_candidate_beat_it():
-    config = TrainConfig(curvatures=[0.0, 1.0, -1.0], learner="cmaes",
-                         rollouts_per_iteration=2).validate()
+    config = TrainConfig(curvatures=[0.0, 1.0, -1.0], speeds=[0.2], learner="cmaes",
+                         rollouts_per_iteration=2)
+    config.episode.cpg_network = "default"  # one speed row: knot k is row k
+    config.validate()
     init = initial_mlr(config, gait_figures(config))
     training = Training(config, init)
     training.evaluations["initial"] = {"0.0@0.2": terms(_result(0.6), 0.5),

@@ -66,10 +66,11 @@ def test_the_default_walk_has_no_continuous_state():
 
 
 def test_a_walk_without_a_stop_is_the_walk_from_before_start_and_stop():
-    # The figures of a 3 s walk at abd578d, before the CPG's activity could fall: the onset
-    # now driven by the activity switch (0, 0, onset_s), a change in its arithmetic or in the
-    # command's speed on an endless path shows here in the last digits.
-    r = run_walk(WalkScenario(simulation_duration=3.0), progress=False)
+    # The figures of a 3 s walk of the one CPG at abd578d (then the default walk), before the
+    # CPG's activity could fall: the onset now driven by the activity switch (0, 0, onset_s),
+    # a change in its arithmetic or in the command's speed on an endless path shows here in
+    # the last digits.
+    r = run_walk(WalkScenario(simulation_duration=3.0, cpg_network="default"), progress=False)
     assert r.summary["distance_m"] == pytest.approx(0.4567823492686325, rel=1e-12)
     assert r.summary["final_pose"] == pytest.approx(
         [0.36549664789827535, -0.0029959921904099437, 0.02511834232803769], rel=1e-12)
@@ -103,13 +104,14 @@ def test_the_cli_walks_the_scenario_its_flags_describe(tmp_path, capsys):
 def test_policy_file_reaches_the_cpg(tmp_path, capsys):
     f = tmp_path / "p.yaml"
     f.write_text("step_amplitude: 0.8\nturn: 0.2\n")
-    assert main(["walk", "--duration", "0.3", "--policy", str(f), "--json"]) == 0
+    assert main(["walk", "--duration", "0.3", "--policy", str(f), "--json", "--cpg",
+                 "default"]) == 0
     used = json.loads(capsys.readouterr().out.strip().splitlines()[-1])["policy"]
     assert used["step_amplitude"] == 0.8 and used["turn"] == 0.2
     assert used["heading_gain"] == Policy().heading_gain  # the rest stays default
     # On an arc the default turn for its curvature is added to the file's.
     assert main(["walk", "--duration", "0.3", "--policy", str(f), "--json", "--path", "arc",
-                 "--radius", "1.0"]) == 0
+                 "--radius", "1.0", "--cpg", "default"]) == 0
     arc = json.loads(capsys.readouterr().out.strip().splitlines()[-1])["policy"]
     gait = GaitFigures.of(load_network())
     assert arc["turn"] == pytest.approx(0.2 + default_turn(1.0, gait))
@@ -274,7 +276,7 @@ def test_the_default_walk_follows_straight_lines_and_arcs(radius, turn):
         assert s["fitted_radius_m"] == pytest.approx(radius, rel=0.05)
 
 
-SPLINE = [[0, 0], [0.8, 0.15], [1.6, -0.1], [2.3, 0.1]]  # 2.35 m: ends after ~15 s of walking
+SPLINE = [[0, 0], [0.8, 0.15], [1.6, -0.1], [2.3, 0.1]]  # 2.35 m: at rest after ~19 s
 
 
 @pytest.mark.slow
@@ -282,10 +284,11 @@ def test_a_spline_walk_stops_on_its_end_and_stands():
     # Issue 20's done-when: within 5 cm of the end, standing 2 s. An HLDU that never stopped
     # walks past the end; one that stopped at the end (no run-on) overshoots by a step or more;
     # an activity that did not fall keeps the robot stepping (no rest).
-    r = run_walk(WalkScenario(path=PathSpec(kind="spline", waypoints=SPLINE)), progress=False)
+    r = run_walk(WalkScenario(path=PathSpec(kind="spline", waypoints=SPLINE),
+                              simulation_duration=23.0), progress=False)
     stop = r.summary["stop"]
     assert stop["kind"] == "end" and not stop["fell_after"] and not r.summary["fell"]
-    assert stop["error_m"] < 0.05, stop  # measured 0.7 cm
+    assert stop["error_m"] < 0.05, stop  # measured 2.0 cm, at rest from 18.8 s
     assert stop["stood_s"] >= 2.0, stop
     # Standing: the CPG's targets back at the posture the walk started in.
     q = r.logs["desired_state"][:, :len(MOTORS)]
@@ -320,7 +323,8 @@ def test_a_walk_stops_at_a_time_and_stands():
     stop = run_walk(scenario, progress=False).summary["stop"]
     assert stop["kind"] == "time" and stop["command_zero_s"] == pytest.approx(12.0, abs=0.02)
     # It runs on about half a second at its speed (the activity's ramp down), no more.
-    assert 0.0 < stop["error_m"] < 0.15 and stop["stood_s"] >= 2.0, stop  # measured 8 cm
+    # Measured 3.5 cm (one CPG: 8 cm).
+    assert 0.0 < stop["error_m"] < 0.15 and stop["stood_s"] >= 2.0, stop
 
 
 @pytest.mark.slow

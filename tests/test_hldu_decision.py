@@ -174,20 +174,20 @@ def test_the_command_falls_to_zero_a_run_on_before_the_end_and_stays_there():
     # the end is v̂ · stop_coast_s ahead (v̂ = 0.2 once the filter has settled), not at the
     # end (an overshoot by the run-on), and stays 0 though the robot is then short of it.
     config = HlduConfig(stop_coast_s=0.5)
-    t, x, v = _walk_straight(config, PathSpec(length=2.0), 0.2, 14.0).T
+    t, x, v = _walk_straight(config, PathSpec(length=2.0, speed=0.2), 0.2, 14.0).T
     first = int(np.argmax(v == 0.0))
     assert first > 0 and np.all(v[first:] == 0.0)
     assert x[first] == pytest.approx(2.0 - 0.2 * 0.5, abs=0.01)
     assert np.all(np.diff(v[:first]) <= 1e-12)  # it decelerated into the stop
     assert v[round(2 * SPEED_FILTER_S / config.period_s)] == pytest.approx(0.2)
     # An endless line: the path's speed all along, whatever the robot's progress.
-    _, _, endless = _walk_straight(config, PathSpec(), 0.2, 14.0).T
+    _, _, endless = _walk_straight(config, PathSpec(speed=0.2), 0.2, 14.0).T
     assert np.all(endless == 0.2)
 
 
 def test_the_command_falls_to_zero_at_the_stop_time_in_either_mode():
     config = HlduConfig(stop_at_s=1.0)
-    t, _, v = _walk_straight(config, PathSpec(), 0.2, 2.0).T
+    t, _, v = _walk_straight(config, PathSpec(speed=0.2), 0.2, 2.0).T
     assert np.all(v[t < 1.0] == 0.2) and np.all(v[t >= 1.0] == 0.0)
     vision = Hldu(PathSpec(), HlduConfig(mode="vision", stop_at_s=0.5))
     context = vision.CreateDefaultContext()

@@ -106,9 +106,10 @@ class TrainConfig:
     # Path curvatures trained on (1/m, + left): each a straight line (0) or an arc of 1/|κ|.
     curvatures: list[float] = field(default_factory=lambda: [0.0, 0.5, 1.0])
     # Commanded speeds trained at (m/s, strictly increasing), each a row of the grid and its
-    # rollouts' speed reference. The rollouts run the episode's basic gaits (episode.gaits, by
-    # default slow, default, fast); more than one speed needs them, not one CPG.
-    speeds: list[float] = field(default_factory=lambda: [0.2])
+    # rollouts' speed reference (default: the walk's). The rollouts run the episode's basic
+    # gaits (episode.gaits, by default slow, default, fast); more than one speed needs them,
+    # not one CPG.
+    speeds: list[float] = field(default_factory=lambda: [PathSpec().speed])
     learner: str = "pg"  # "pg" (Kohl & Stone, the default) or "cmaes"
     iterations: int = 10  # learner iterations (each cell's K candidates walked)
     rollouts_per_iteration: int = 8  # candidates per cell and iteration (K)
