@@ -51,9 +51,9 @@ def test_tiny_training_writes_its_outputs_and_walks(tmp_path, capsys):
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     # Knot 0: 3 candidates; knot 1: 3 candidates on +1 and −1; 2 iterations.
     assert summary["rollouts"] == 18 and summary["learner"] == "pg"
-    assert set(summary["cells"]) == {"0.0@0.2", "-1.0@0.2", "1.0@0.2"}
+    assert set(summary["cells"]) == {"0.0@0.15", "-1.0@0.15", "1.0@0.15"}
     assert summary["evaluation"]["duration_s"] == 2.0  # held out: twice the rollouts' 1 s
-    for evaluation in summary["cells"]["1.0@0.2"].values():
+    for evaluation in summary["cells"]["1.0@0.15"].values():
         assert {"total", "smoothness", "precision", "speed", "velocity_penalty"} <= set(evaluation)
     assert (out / "learning_curve.png").read_bytes()[:4] == b"\x89PNG"
     mlr = load_yaml_typed(out / "policy.yaml", MlrParams).validate()
@@ -447,9 +447,9 @@ def _records_out_of_order(state):
     (lambda t: t.replace("objective: ", "objective: hello #", 1), "does not match"),
     (lambda t: _resigned(t, _hello), "record 0: objective is 'hello'"),
     (lambda t: _resigned(t, _records_out_of_order), "is where iteration 0, knot 0.0, "
-                                                    "speed 0.2, candidate 0"),
+                                                    "speed 0.15, candidate 0"),
     (lambda t: _resigned(t, _other_speed), "speed 0.3, candidate 0, curvature 0.0 is where "
-                                           "iteration 0, knot 0.0, speed 0.2"),
+                                           "iteration 0, knot 0.0, speed 0.15"),
     (lambda t: "", "is empty"),
 ])
 def test_a_damaged_checkpoint_is_refused_in_one_line_and_nothing_changes(
@@ -520,7 +520,7 @@ def test_a_failed_run_exits_non_zero_with_the_reason(tmp_path, capsys, monkeypat
     assert main(["train", *SMALL, "--out", str(tmp_path / "run"), "--json"]) == 1
     out, err = capsys.readouterr()
     assert out == "" and len(err.strip().splitlines()) == 1, err
-    assert "the initial MLR's 0.5 s evaluation walk on the curvature 0 1/m at 0.2 m/s failed " \
+    assert "the initial MLR's 0.5 s evaluation walk on the curvature 0 1/m at 0.15 m/s failed " \
            "twice (no answer within 300 s)" in err
     assert not (tmp_path / "run").exists()
 
