@@ -9,7 +9,7 @@ SHORTHANDS = (
               "(default 0,0.5,1)", {"metavar": "K,K,..."},
               lambda text: {"curvatures": scenario.number_list("--curvatures", text)}),
     Shorthand("--speeds", ("speeds",), "commanded speeds to train at, m/s, increasing "
-              "(default 0.2; more than one: over the basic gaits slow, default, fast)",
+              "(default 0.15, the walk's; the rollouts run the basic gaits slow, default, fast)",
               {"metavar": "V,V,..."},
               lambda text: {"speeds": scenario.number_list("--speeds", text)}),
     Shorthand("--speed", ("speeds",), "one commanded speed, m/s (--speeds V)",
