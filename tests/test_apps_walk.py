@@ -298,23 +298,25 @@ def test_a_spline_walk_stops_on_its_end_and_stands():
 
 @pytest.mark.slow
 def test_a_speed_change_is_followed_and_the_walk_stops_on_the_end():
-    # 0.1 m/s, then 0.25 m/s from 0.6 m, over the basic gaits: the robot's speed over 1 s
-    # reaches 90 % of the new command within 2 s of it, without a fall, and it still stops on
-    # the end (decelerating with the command).
+    # 0.1 m/s, then 0.25 m/s from 0.6 m, over the basic gaits: the HLDU paces the command (1.5 s
+    # at 0.1 m/s²), the robot's speed over 1 s reaches 90 % of the new speed within 2 s of the
+    # command leaving 0.1, no joint outruns its motor (unpaced, RKneePitch reached 1.035× its
+    # no-load speed), no fall, and it still stops on the end (decelerating with the command).
     rows = [[0, 0, 0.1], [0.5, 0, 0.1], [0.6, 0, 0.25], [1.6, 0.2, 0.25], [2.6, 0, 0.25]]
     scenario = WalkScenario(path=PathSpec(kind="spline", waypoints=rows),
                             gaits=["slow", "default", "fast"])
     r = run_walk(scenario, progress=False)
     assert not r.summary["fell"]
+    assert r.summary["max_velocity_ratio"] <= 1.02, r.summary["overspeed"]  # measured 0.992
     t, speed = r.logs.t, r.logs["command"][:, 1]
-    reached = t[np.argmax(speed >= 0.25 - 1e-9)]
+    leaves = t[np.argmax(speed > 0.1 + 1e-9)]
     s = progress(scenario.path, r.logs["plant_state"][:, 4:6])
-    after = (t >= reached) & (t <= reached + 2.0)
     window = round(1.0 / (t[1] - t[0]))
     rate = (s[window:] - s[:-window]) / (t[window:] - t[:-window])
-    assert rate[after[window:]].max() >= 0.9 * 0.25  # measured: 0.265 m/s, 1.1 s after
+    within = (t[window:] >= leaves) & (t[window:] <= leaves + 2.0)
+    assert rate[within].max() >= 0.9 * 0.25  # measured: from 1.74 s after
     stop = r.summary["stop"]
-    assert stop["error_m"] < 0.05 and stop["stood_s"] >= 2.0, stop  # measured 2.3 cm, 2.7 s
+    assert stop["error_m"] < 0.05 and stop["stood_s"] >= 2.0, stop  # measured 2.2 cm, 2.5 s
 
 
 @pytest.mark.slow

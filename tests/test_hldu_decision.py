@@ -127,9 +127,11 @@ def test_perception_noise_depends_on_the_seed_and_the_step_only():
 def test_waypoint_speeds_are_commanded_where_the_robot_is():
     # A speed read by waypoint index instead of arc length, or the path's constant speed
     # instead of its waypoints', changes these. Along the x axis arc length is x.
-    # (No run-on allowance: the test walks 10 m/s, and the stop is another test's.)
+    # (No run-on allowance and no pacing: the test walks 10 m/s, and the stop and the pace
+    # are other tests'.)
     path = PathSpec(kind="spline", waypoints=[[0, 0, 0.1], [1, 0, 0.3], [3, 0, 0.2]])
-    hldu, context = _ground_truth(HlduConfig(stop_coast_s=0.0), _pose(0.0, 0.0), path)
+    hldu, context = _ground_truth(HlduConfig(stop_coast_s=0.0, speed_rate=10.0),
+                                  _pose(0.0, 0.0), path)
     assert hldu.command_output.Eval(context)[1] == pytest.approx(0.1)
     speeds = {}
     for x in np.arange(0.1, 3.55, 0.1):  # walked along: the HLDU tracks its progress
@@ -183,6 +185,26 @@ def test_the_command_falls_to_zero_a_run_on_before_the_end_and_stays_there():
     # An endless line: the path's speed all along, whatever the robot's progress.
     _, _, endless = _walk_straight(config, PathSpec(speed=0.2), 0.2, 14.0).T
     assert np.all(endless == 0.2)
+
+
+def test_a_change_of_the_path_speed_is_paced_and_the_stop_is_not():
+    # A spline whose speed jumps 0.1 → 0.25 m/s within 0.1 m, walked at 0.2 m/s. Unpaced, the
+    # command would rise in 0.5 s; paced at 0.1 m/s², in 1.5 s, and no faster per update. The
+    # stop must keep its own law: paced too, the command would reach the end later (measured:
+    # a stop 3 cm off instead of 2).
+    config = HlduConfig(speed_rate=0.1)
+    path = PathSpec(kind="spline", waypoints=[[0, 0, 0.1], [0.5, 0, 0.1], [0.6, 0, 0.25],
+                                              [2, 0, 0.25]])
+    t, x, v = _walk_straight(config, path, 0.2, 14.0).T
+    first = int(np.argmax(v == 0.0))
+    rises = np.diff(v[:first])
+    assert rises.max() == pytest.approx(0.1 * config.period_s)
+    leaves, full = t[np.argmax(v > 0.1 + 1e-9)], t[np.argmax(v >= 0.25 - 1e-9)]
+    assert x[np.argmax(v > 0.1 + 1e-9)] == pytest.approx(0.5, abs=0.01)
+    assert full - leaves == pytest.approx(1.5, abs=0.02)
+    assert x[first] == pytest.approx(2.0 - 0.2 * config.stop_coast_s, abs=0.01)
+    # Before its last update to 0 the stop law's sqrt(2 a d) falls faster than any pace.
+    assert (-rises).max() > 5 * 0.1 * config.period_s
 
 
 def test_the_command_falls_to_zero_at_the_stop_time_in_either_mode():

@@ -13,8 +13,8 @@ point. For small errors e_y'' + v k_ψ e_y' + v² k_y e_y = 0: at v ≈ 0.17 m/s
 gains 0 the command is the path's own curvature, as training needs it (drake_cpg.apps.train).
 
 Stopping (docs/hldu.md, "Start and stop"). The commanded speed is the path's where the robot
-is, v_path(s), except near the end of a path that has one (length L, paths.path_length) and
-after `stop_at_s`:
+is, v_path(s) (paced, below), except near the end of a path that has one (length L,
+paths.path_length) and after `stop_at_s`:
 
     d = L − s − v̂ · stop_coast_s                 the distance left to stop in
     v_cmd = min(v_path(s), sqrt(2 a d))           decelerating at a (stop_deceleration)
@@ -27,6 +27,12 @@ follows the commanded speed (several basic gaits, drake_cpg.mlr) slows down with
 on little; one whose gait does not (one CPG) walks on at its speed to the stop. Either way the
 command falls to 0 continuously. Once zero, it stays zero (the robot stands). Only the
 ground-truth HLDU knows s: the vision HLDU stops at stop_at_s only.
+
+v_path is the path's speed paced: it follows the path's own speed (a spline's waypoint speeds)
+by at most speed_rate · period_s per update, since a faster change (0.1 → 0.25 m/s within
+0.1 m of a spline) drives the knees past their no-load speed while the MLR crossfades the basic
+gaits (docs/hldu.md). It starts at the path's speed, so a walk of one speed never meets the
+limit, and the stop keeps its own deceleration.
 
 Modes:
 - "ground-truth": the torso's pose from the plant (optionally with Gaussian noise, seeded,
@@ -91,6 +97,9 @@ class HlduConfig:
     # How long the robot runs on at its speed after the command falls to 0, s: the command
     # falls that far ahead of the end (measured: docs/hldu.md, "Start and stop").
     stop_coast_s: float = 0.5
+    # The fastest change of the path's speed that the command follows, m/s² (module
+    # docstring); the stop decelerates by its own law.
+    speed_rate: float = 0.1
     camera: CameraConfig = field(default_factory=CameraConfig)
     vision: VisionConfig = field(default_factory=VisionConfig)
 
@@ -108,6 +117,7 @@ class HlduConfig:
             require_finite("the stop time (hldu.stop_at_s)", self.stop_at_s, nonnegative=True)
         require_finite("hldu.stop_deceleration", self.stop_deceleration, positive=True, hi=10.0)
         require_finite("hldu.stop_coast_s", self.stop_coast_s, nonnegative=True, hi=10.0)
+        require_finite("hldu.speed_rate", self.speed_rate, positive=True, hi=10.0)
         require_int("hldu.seed", self.seed)
         self.camera.validate()
         self.vision.validate()
@@ -128,6 +138,12 @@ def stop_speed(path_speed, remaining_m, deceleration: float) -> np.ndarray:
     return np.minimum(path_speed, np.sqrt(2.0 * deceleration * d))
 
 
+def pace(last: float, target: float, step: float) -> float:
+    """The paced path speed (m/s) one update on from `last`, towards the path's own `target`
+    by at most `step` (m/s) (module docstring)."""
+    return float(np.clip(target, last - step, last + step))
+
+
 class _Path:
     """A path and its geometry, as the HLDU's parameter holds them."""
 
@@ -143,12 +159,17 @@ class _Path:
             return np.inf
         return self.length - s - max(speed, 0.0) * config.stop_coast_s
 
-    def speed(self, s: float, speed: float, stopped: bool, config: HlduConfig) -> float:
-        """v_cmd at progress s (m) and rate `speed` (m/s), once the stop is commanded
-        (`stopped`) or not."""
+    def own_speed(self, s: float) -> float:
+        """The path's own speed at progress s (m), m/s."""
+        return float(paths.command_speed(self.spec, [s])[0])
+
+    def speed(self, s: float, speed: float, stopped: bool, paced: float,
+              config: HlduConfig) -> float:
+        """v_cmd at progress s (m), rate `speed` (m/s) and paced path speed `paced` (m/s),
+        once the stop is commanded (`stopped`) or not."""
         if stopped:
             return 0.0
-        v = float(paths.command_speed(self.spec, [s])[0])
+        v = paced
         left = self.left(s, speed, config)
         return v if left == np.inf else float(stop_speed(v, left, config.stop_deceleration))
 
@@ -169,7 +190,7 @@ class Hldu(LeafSystem):
         # The path is a parameter: a run sets another one in its context (set_path).
         self._path_index = self.DeclareAbstractParameter(AbstractValue.Make(_Path(path)))
         # State: [κ_cmd, e_y, e_ψ, lost, progress s (m), step, progress rate v̂ (m/s),
-        # stopped (0/1: the command is 0 from now on)].
+        # stopped (0/1: the command is 0 from now on), v_path paced (m/s)].
         self._state = self.DeclareDiscreteState(self.start_state(path))
         if config.mode == "ground-truth":
             if plant_state_size <= 0:
@@ -202,12 +223,13 @@ class Hldu(LeafSystem):
         ahead = paths.curvature_ahead(p.geometry, np.zeros((1, 2)), self.config.lookahead_m)[0]
         stopped = float(p.stops(0.0, 0.0, 0.0, self.config))
         return np.array([np.clip(ahead, -MAX_CURVATURE, MAX_CURVATURE), 0, 0, 0, 0, 0, 0,
-                         stopped])
+                         stopped, p.own_speed(0.0)])
 
     def start_command(self, path: paths.PathSpec) -> tuple[float, float]:
         """The command at t = 0 on `path`: (κ_cmd 1/m, speed m/s)."""
         state = self.start_state(path)
-        return float(state[0]), _Path(path).speed(0.0, 0.0, bool(state[-1]), self.config)
+        return float(state[0]), _Path(path).speed(0.0, 0.0, bool(state[-2]), float(state[-1]),
+                                                  self.config)
 
     def path(self, context) -> paths.PathSpec:
         return context.get_abstract_parameter(self._path_index).get_value().spec
@@ -220,7 +242,7 @@ class Hldu(LeafSystem):
 
     def Update(self, context, discrete_state):
         c = self.config
-        kappa, last_lateral, last_heading, _, s, step, speed, stopped = \
+        kappa, last_lateral, last_heading, _, s, step, speed, stopped, paced = \
             context.get_discrete_state(self._state).get_value()
         path = context.get_abstract_parameter(self._path_index).get_value()
         if c.mode == "ground-truth":
@@ -246,13 +268,15 @@ class Hldu(LeafSystem):
             else:
                 kappa = steer(ahead, lateral, heading, c)
         stopped = float(stopped or path.stops(s, speed, context.get_time(), c))
+        paced = pace(paced, path.own_speed(s), c.speed_rate * c.period_s)
         discrete_state.set_value(self._state, [kappa, lateral, heading, lost, s, step + 1,
-                                               speed, stopped])
+                                               speed, stopped, paced])
 
     def CalcCommand(self, context, output):
-        kappa, *_, s, _, speed, stopped = context.get_discrete_state(self._state).get_value()
+        kappa, *_, s, _, speed, stopped, paced = \
+            context.get_discrete_state(self._state).get_value()
         path = context.get_abstract_parameter(self._path_index).get_value()
-        output.SetFromVector([kappa, path.speed(s, speed, bool(stopped), self.config)])
+        output.SetFromVector([kappa, path.speed(s, speed, bool(stopped), paced, self.config)])
 
     def CalcErrors(self, context, output):
         output.SetFromVector(context.get_discrete_state(self._state).get_value()[1:4])
