@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from drake_cpg.apps.walk import MakeWalkingDiagram, WalkScenario, run_walk
+from drake_cpg.apps.walk_metrics import achieved_speed
 from drake_cpg.cli import main
 from drake_cpg.cpg.layer_readout import LOAD_NETWORK, TURN_MOTOR, TURN_PREFIX
 from drake_cpg.cpg.persistence import load_network, packaged_networks
@@ -310,10 +311,8 @@ def test_a_speed_change_is_followed_and_the_walk_stops_on_the_end():
     assert r.summary["max_velocity_ratio"] <= 1.02, r.summary["overspeed"]  # measured 0.992
     t, speed = r.logs.t, r.logs["command"][:, 1]
     leaves = t[np.argmax(speed > 0.1 + 1e-9)]
-    s = progress(scenario.path, r.logs["plant_state"][:, 4:6])
-    window = round(1.0 / (t[1] - t[0]))
-    rate = (s[window:] - s[:-window]) / (t[window:] - t[:-window])
-    within = (t[window:] >= leaves) & (t[window:] <= leaves + 2.0)
+    times, rate = achieved_speed(t, progress(scenario.path, r.logs["plant_state"][:, 4:6]))
+    within = (times >= leaves) & (times <= leaves + 2.0)
     assert rate[within].max() >= 0.9 * 0.25  # measured: from 1.74 s after
     stop = r.summary["stop"]
     assert stop["error_m"] < 0.05 and stop["stood_s"] >= 2.0, stop  # measured 2.2 cm, 2.5 s
@@ -450,3 +449,13 @@ def test_diagram_picture_or_a_one_line_refusal(tmp_path, capsys, monkeypatch):
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "Graphviz" in err
     assert not (tmp_path / "e.svg").exists()
+
+
+@pytest.mark.parametrize("t, s, message", [
+    (np.arange(0.0, 0.5, 0.01), np.zeros(50), "needs a log longer than it"),
+    ([0.0], [0.0], "needs a log longer than it"),
+    (np.arange(0.0, 3.0, 0.01), np.zeros(10), "two arrays of one length")])
+def test_achieved_speed_refuses_a_log_it_cannot_average(t, s, message):
+    # Sliced silently, a short log would give an empty speed and the walk "never followed".
+    with pytest.raises(InputError, match=message):
+        achieved_speed(t, s)

@@ -16,7 +16,7 @@ pytestmark = pytest.mark.xdist_group("report")
 # multipliers repeat tests/test_apps_teach.py's tiny teach and test_bench.py's CPG comparison,
 # test_bench.py's ladders (run through the report's robustness experiment there), and
 # examples/linearize.py's cycle (tests/test_examples.py).
-OWN = ["frequency_learning", "policy_learning", "walks"]
+OWN = ["frequency_learning", "policy_learning", "speed", "walks"]
 
 
 @pytest.fixture(scope="module")
@@ -60,6 +60,14 @@ def test_a_stopped_report_runs_only_what_is_missing(quick_report):
     make_report(out, quick=False, only=["frequency_learning"], progress=False)
     full = json.loads((out / "frequency_learning" / "result.json").read_text())
     assert full["quick"] is False  # a quick result never stands in for a full one
+
+
+def test_the_speed_experiment_needs_the_mlr_policy_learning_trained(tmp_path):
+    # Run alone, it must not walk some other MLR and call it the learned one.
+    with pytest.raises(InputError, match="holds no quick policy_learning result: run "
+                                         "policy_learning first"):
+        make_report(tmp_path, quick=True, only=["speed"], progress=False)
+    assert not (tmp_path / "speed").exists()
 
 
 def test_unknown_experiment_is_refused_before_anything_runs(tmp_path):

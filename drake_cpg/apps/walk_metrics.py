@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 
+from drake_cpg.errors import InputError
 from drake_cpg.hldu.paths import (
     PathSpec,
     fit_circle,
@@ -172,4 +173,53 @@ def plot_walk(logs: RunLogs, path: PathSpec, path_out, joints: list[int] | None 
         if row == 0:
             ax.legend(loc="upper right", fontsize=7, ncol=2)
     ax.set_xlabel("time (s)")
+    save_figure(fig, path_out)
+
+
+def achieved_speed(t, s, window_s: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """The robot's speed along the path over the last `window_s` (a gait cycle or two, over
+    which the torso's sway within a step averages out), from its progress s (m) sampled at
+    uniform times t (s): (times from t[0] + window_s on, speeds m/s)."""
+    t, s = np.asarray(t, dtype=float), np.asarray(s, dtype=float)
+    if t.shape != s.shape or t.ndim != 1:
+        raise InputError(f"times and progress must be two arrays of one length, got shapes "
+                         f"{t.shape} and {s.shape}")
+    w = round(window_s / (t[1] - t[0])) if len(t) > 1 else 0
+    if not 0 < w < len(t):
+        raise InputError(f"a {window_s:g} s window needs a log longer than it, with at least "
+                         f"two samples; got {len(t)} samples over {t[-1] - t[0]:g} s")
+    return t[w:], (s[w:] - s[:-w]) / (t[w:] - t[:-w])
+
+
+def plot_speed_profile(logs: RunLogs, path: PathSpec, path_out,
+                       title: str = "NAO: commanded and achieved speed") -> None:
+    """The commanded speed (the HLDU's) and the achieved one (over the last second) against
+    time, beside the top-down torso path with the commanded one."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(12, 4.5))
+    grid = fig.add_gridspec(1, 2, width_ratios=[1.6, 1.0])
+    ax, top = fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[0, 1])
+    xy = logs["plant_state"][:, 4:6]
+    ax.plot(logs.t, logs["command"][:, 1], "k--", lw=1.2, label="commanded (HLDU)")
+    ax.plot(*achieved_speed(logs.t, progress(path, xy)), lw=2,
+            label="achieved (progress over the last 1 s)")
+    ax.set_ylim(bottom=0.0)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("speed along the path (m/s)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    ax.set_title(title)
+    end = path_length(path)
+    if end == math.inf:
+        end = max(0.5, float(progress(path, xy).max()) * 1.05)
+    ref = sample(path, np.linspace(0, end, 400))
+    top.plot(ref[:, 0], ref[:, 1], "k--", lw=1, label="commanded path")
+    top.plot(xy[:, 0], xy[:, 1], lw=2, label="torso")
+    top.plot(xy[-1, 0], xy[-1, 1], "o")
+    top.set_aspect("equal", adjustable="datalim")
+    top.set_xlabel("x (m)")
+    top.set_ylabel("y (m)")
+    top.grid(alpha=0.3)
+    top.legend(loc="best", fontsize=8)
     save_figure(fig, path_out)

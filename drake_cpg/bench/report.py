@@ -28,10 +28,11 @@ from pathlib import Path
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from drake_cpg.apps.rollouts import Episode, run_episodes
 from drake_cpg.apps.teach import TeachConfig, teach
-from drake_cpg.apps.train import TrainConfig, train
+from drake_cpg.apps.train import POLICY, TrainConfig, path_of, train
 from drake_cpg.apps.walk import WalkScenario, run_walk
-from drake_cpg.apps.walk_metrics import plot_walk
+from drake_cpg.apps.walk_metrics import achieved_speed, plot_speed_profile, plot_walk
 from drake_cpg.bench import machine_line
 from drake_cpg.bench.cpg import comparison as cpg_comparison
 from drake_cpg.bench.robust import robust_section
@@ -41,9 +42,11 @@ from drake_cpg.cpg.oneuron import adaptive_frequency_rhs
 from drake_cpg.cpg.persistence import load_network
 from drake_cpg.cpg.plotting import learning_figure
 from drake_cpg.errors import InputError
-from drake_cpg.gait.params import GaitParams
-from drake_cpg.hldu.paths import PathSpec
-from drake_cpg.io import OutputFolder, atomic_write
+from drake_cpg.gait.params import BASIC_GAITS, GaitParams
+from drake_cpg.hldu.paths import PathSpec, progress, top_speed
+from drake_cpg.io import OutputFolder, atomic_write, load_yaml_typed
+from drake_cpg.mlr.mapping import GaitFigures
+from drake_cpg.mlr.system import MlrParams
 from drake_cpg.sim.runtime import progress_bar
 from drake_cpg.sim.viz import make_meshcat, new_figure, recording, save_figure
 
@@ -156,6 +159,106 @@ def policy_learning(out: Path, quick: bool) -> str:
             "![cmaes](cmaes/learning_curve.png)")
 
 
+# A start, a speed change and a stop: 0.1 m/s, 0.25 m/s from 0.6 m, to the end at 2.6 m.
+SPEED_SPLINE = PathSpec(kind="spline", waypoints=[[0, 0, 0.1], [0.5, 0, 0.1], [0.6, 0, 0.25],
+                                                  [1.6, 0.2, 0.25], [2.6, 0, 0.25]])
+GRID_SPEEDS = (0.10, 0.15, 0.20, 0.25)  # m/s, and the fast gait's top speed
+GRID_CURVATURES = (0.0, 0.5, -0.5, 1.0, -1.0)  # 1/m
+FAST_JOINT = 1.02  # × no-load speed: a walk that stays up must not pass it (docs/nao-model.md)
+
+
+def speed(out: Path, quick: bool) -> str:
+    """Commanded against achieved speed over curvature × speed, the hand-designed MLR against
+    the one policy_learning's PG trained; and a start, a speed change and a stop on a spline,
+    as a replay."""
+    learned_file = out.parent / "policy_learning" / "pg" / POLICY
+    figs = [GaitFigures.of(load_network(n)) for n in BASIC_GAITS]
+    mlrs = {"hand-designed (the default)": WalkScenario().mlr_params(figs),
+            "learned by PG (policy_learning)": load_yaml_typed(learned_file, MlrParams)}
+    speeds = [PathSpec().speed] if quick else [*GRID_SPEEDS, figs[-1].speed_mps]
+    curvatures = [0.0] if quick else list(GRID_CURVATURES)
+    cells = [(v, k) for v in speeds for k in curvatures]
+    scenario = WalkScenario(simulation_duration=1.5 if quick else 20.0)
+    walked = {name: run_episodes(scenario, [Episode(mlr, path_of(k, v)) for v, k in cells],
+                                 workers=2) for name, mlr in mlrs.items()}
+    fig, axes = new_figure(1, len(mlrs), size=(11.0, 5.2), sharex=False)
+    rows, cell_rows = [], []
+    for ax, (name, results) in zip(axes[0], walked.items(), strict=True):
+        achieved = np.array([r["forward_speed_mps"] for r in results])
+        commanded = np.array([v for v, _ in cells])
+        ratio = np.array([r["max_velocity_ratio"] for r in results])
+        error = np.abs(achieved / commanded - 1.0)
+        falls = sum(r["fell"] for r in results)
+        rows.append(f"| {name} | {np.mean([r['payoff']['total'] for r in results]):.3f} | "
+                    f"{falls} | {error.max():.1%} | "
+                    f"{max(r['lateral_rmse_m'] for r in results) * 100:.1f} cm | "
+                    f"{ratio.max():.2f}× | {int(np.sum(ratio > FAST_JOINT))} |")
+        top = max(speeds) * 1.15
+        ax.fill_between([0, top], [0, 0.9 * top], [0, 1.1 * top], color="0.9",
+                        label="within 10 %")
+        ax.plot([0, top], [0, top], "k--", lw=1)
+        for k in curvatures:
+            mine = [i for i, (_, kk) in enumerate(cells) if kk == k]
+            ax.plot(commanded[mine], achieved[mine], "o-", ms=5, label=f"κ {k:+g} 1/m")
+        ax.set_xlim(0, top)
+        ax.set_ylim(0, top)
+        ax.set_aspect("equal")
+        ax.set_xlabel("commanded speed (m/s)")
+        ax.set_ylabel("achieved speed (m/s)")
+        ax.set_title(name, fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+    save_figure(fig, out / "speed_grid.png")
+    for v in speeds:
+        cell_rows.append(f"| {v:.3g} | " + " | ".join(
+            " / ".join(f"{walked[n][cells.index((v, k))]['forward_speed_mps']:.3f}"
+                       for n in mlrs) for k in curvatures) + " |")
+    spline = replay_speed_change(out, quick)
+    return ("The MLR sets the speed as the HLDU commands it: the hand-designed grid, and the one "
+            "that policy gradient trained in the experiment above, walked "
+            f"{scenario.simulation_duration:g} s on every command of the grid (v × κ: "
+            f"{', '.join(f'{v:.3g}' for v in speeds)} m/s × "
+            f"{', '.join(f'{k:g}' for k in curvatures)} 1/m; right turns are the negative "
+            "curvatures, which the MLR mirrors), by the walk's own diagram (1 ms step, the "
+            "HLDU steering).\n\n![commanded against achieved speed](speed_grid.png)\n\n"
+            "| MLR | mean payoff | falls | worst speed error | worst lateral RMSE | fastest "
+            f"joint (× no-load) | walks past {FAST_JOINT:g}× |\n|---|---|---|---|---|---|---|\n"
+            + "\n".join(rows) + "\n\nAchieved speed (m/s), hand-designed / learned:\n\n"
+            "| commanded (m/s) | " + " | ".join(f"κ {k:+g}" for k in curvatures) + " |\n|"
+            + "---|" * (len(curvatures) + 1) + "\n" + "\n".join(cell_rows) + "\n\n" + spline)
+
+
+def replay_speed_change(out: Path, quick: bool) -> str:
+    """The default walk on SPEED_SPLINE (a start, a speed change, a stop): its replay, its
+    speeds against time, and how it followed and stopped."""
+    scenario = WalkScenario(path=SPEED_SPLINE, simulation_duration=1.5 if quick else 20.0)
+    meshcat = make_meshcat(live=False)
+    with recording(meshcat, out / "speed_change.html"):
+        result = run_walk(scenario, meshcat)
+    plot_speed_profile(result.logs, SPEED_SPLINE, out / "speed_change.png",
+                       title="a start, 0.1 → 0.25 m/s, and a stop at the end")
+    t, command = result.logs.t, result.logs["command"][:, 1]
+    times, rate = achieved_speed(t, progress(SPEED_SPLINE, result.logs["plant_state"][:, 4:6]))
+    low, high = SPEED_SPLINE.waypoints[0][2], top_speed(SPEED_SPLINE)
+    rises = command > low + 1e-9
+    follows = (times >= t[np.argmax(rises)]) & (rate >= 0.9 * high)
+    s = result.summary
+    followed = (f"the command leaves {low:g} m/s at {t[np.argmax(rises)]:.2f} s and the "
+                f"robot's speed over the last second reaches 90 % of {high:g} m/s "
+                f"{times[np.argmax(follows)] - t[np.argmax(rises)]:.2f} s later"
+                if rises.any() and follows.any() else "the speed change is not reached")
+    stop = s["stop"]
+    stopped = (f"it stops {stop['error_m'] * 100:.1f} cm from the end and stands "
+               f"{stop['stood_s']:.1f} s{' and then falls' if stop['fell_after'] else ''}"
+               if stop else "it does not stop within the walk")
+    return ("The default walk from standing on a spline whose speed rises from 0.1 to 0.25 m/s "
+            "at 0.5–0.6 m and which ends at 2.6 m (the HLDU paces the change at "
+            f"{scenario.hldu.speed_rate:g} m/s², docs/hldu.md): {followed}; {stopped}; no "
+            f"joint passes {s['max_velocity_ratio']:.3f}× its no-load speed"
+            f"{'; it falls' if s['fell'] else ''}. [replay](speed_change.html)"
+            "\n\n![speed change](speed_change.png)")
+
+
 WALKS = {"arc_0.5m": PathSpec(kind="arc", radius=0.5), "arc_1m": PathSpec(kind="arc", radius=1.0),
          "arc_2m": PathSpec(kind="arc", radius=2.0), "s_curve": PathSpec(kind="s-curve"),
          "spline": PathSpec(kind="spline", waypoints=[[0, 0], [1, 0.3], [2, -0.2], [3, 0.2],
@@ -210,12 +313,16 @@ def robustness(out: Path, quick: bool) -> str:
 
 
 EXPERIMENTS = {"frequency_learning": frequency_learning, "teaching": teaching,
-               "floquet": floquet, "policy_learning": policy_learning, "walks": walks,
+               "floquet": floquet, "policy_learning": policy_learning, "speed": speed,
+               "walks": walks,
                "robustness": robustness}
+# An experiment that walks what another one made (which runs first: EXPERIMENTS' order).
+NEEDS = {"speed": "policy_learning"}
 TITLES = {"frequency_learning": "O-neuron frequency learning",
           "teaching": "Teaching the walking CPG; two-stage vs PCPG",
           "floquet": "Floquet multipliers of the walking CPG",
           "policy_learning": "Policy learning: PG and CMA-ES",
+          "speed": "Speed on command: the MLR over curvature and speed",
           "walks": "Curvilinear walks by vision", "robustness": "Robustness"}
 
 
@@ -263,6 +370,13 @@ def make_report(out: str | Path, quick: bool = False, only: list[str] | None = N
     chosen = [n for n in EXPERIMENTS if not only or n in only]
     with OutputFolder(out, "report"):
         results = {name: _result(out / name / "result.json") for name in EXPERIMENTS}
+        for name in chosen:
+            needed = NEEDS.get(name)
+            if needed and needed not in chosen and (results[needed] is None or
+                                                    results[needed]["quick"] != quick):
+                raise InputError(f"the {name} experiment walks what {needed} made, and {out} "
+                                 f"holds no {'quick ' if quick else ''}{needed} result: run "
+                                 f"{needed} first (or both)")
         with progress_bar(progress, total=len(chosen), desc="report",
                           unit="experiment") as bar:
             for name in chosen:
