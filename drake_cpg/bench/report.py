@@ -134,13 +134,32 @@ def floquet(out: Path, quick: bool) -> str:
             f"{'stable' if cycle.stable else 'not stable'}.\n\n![Floquet](floquet.png)")
 
 
+# The steering protocol of docs/mlr.md ("Over curvature and speed"): rollouts at the walk's
+# 1 ms step, steered by its HLDU gains, the tempo and the step left to the hand map, and the
+# motors' speed penalised hard.
+STEERING_LEARNED = ["turn", "heading_gain", "lateral_sway", "torso_pitch"]
+
+
+def report_training(quick: bool) -> TrainConfig:
+    """The training policy_learning runs (for both learners): the grid's curvatures, both
+    turn signs, at three speeds."""
+    config = TrainConfig(curvatures=[0.0] if quick else [0.0, 0.5, -0.5, 1.0, -1.0],
+                         speeds=[PathSpec().speed] if quick else [0.1, 0.2, 0.3],
+                         iterations=2 if quick else 3,
+                         rollouts_per_iteration=3 if quick else 8,
+                         learned=list(STEERING_LEARNED), velocity_penalty=5.0)
+    config.episode.simulation_duration = 1.0 if quick else 10.0
+    config.episode.world.plant.time_step = WalkScenario().world.plant.time_step
+    walk = WalkScenario().hldu
+    config.episode.hldu.lateral_gain, config.episode.hldu.heading_gain = \
+        walk.lateral_gain, walk.heading_gain
+    return config
+
+
 def policy_learning(out: Path, quick: bool) -> str:
-    """The MLR's policy learnt by policy gradient and by CMA-ES from the hand-designed MLR,
-    the same rollouts for both."""
-    base = TrainConfig(curvatures=[0.0] if quick else [0.0, 0.5, -0.5, 1.0, -1.0],
-                       iterations=2 if quick else 5,
-                       rollouts_per_iteration=3 if quick else 8)
-    base.episode.simulation_duration = 1.0 if quick else 10.0
+    """The MLR's grid learnt by policy gradient and by CMA-ES from the hand-designed MLR, the
+    same rollouts for both."""
+    base = report_training(quick)
     rows = []
     for learner in ("pg", "cmaes"):
         run = out / learner
@@ -149,10 +168,15 @@ def policy_learning(out: Path, quick: bool) -> str:
         rows.append(f"| {learner} | {s['rollouts']} | {s['payoff_initial']:.3f} | "
                     f"{s['payoff_final']:.3f} | {s['wall_s']:.0f} |")
     return ("Training from the hand-designed MLR on the curvatures "
-            f"{', '.join(f'{k:g}' for k in base.curvatures)} 1/m "
-            f"({base.episode.simulation_duration:g} s rollouts; docs/mlr.md). Payoff: the "
-            "mean total over the curvatures of one held-out walk each (twice the rollouts' "
-            "duration).\n\n"
+            f"{', '.join(f'{k:g}' for k in base.curvatures)} 1/m at "
+            f"{', '.join(f'{v:g}' for v in base.speeds)} m/s, learning "
+            f"{', '.join(base.learned)} per cell of the grid "
+            f"({base.episode.simulation_duration:g} s rollouts at the walk's "
+            f"{base.episode.world.plant.time_step * 1e3:g} ms step, steered by its HLDU; "
+            f"velocity penalty {base.velocity_penalty:g}; docs/mlr.md, \"Over curvature and "
+            "speed\"). Payoff: the mean total over the cells of one held-out walk each (twice "
+            "the rollouts' duration), which training did not pick on; besides its "
+            "rollouts, a run walks every cell three times to evaluate.\n\n"
             "| learner | rollouts | payoff before | payoff after | wall (s) |\n"
             "|---|---|---|---|---|\n" + "\n".join(rows) +
             "\n\nPolicy gradient:\n\n![pg](pg/learning_curve.png)\n\nCMA-ES:\n\n"
