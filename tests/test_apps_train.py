@@ -66,11 +66,11 @@ def test_tiny_training_writes_its_outputs_and_walks(tmp_path, capsys):
         walked = {r["iteration"]: r["entries"] for r in state["records"]
                   if r["knot"] == knot and r["candidate"] == 0}
         assert len(walked) == 2 and walked[1] != walked[0], knot
-    # policy.yaml is the best MLR of the records training kept.
+    # policy.yaml is the trained MLR of the records and evaluations training kept.
     config = TrainConfig(curvatures=[0.0, -1.0, 1.0], iterations=2, rollouts_per_iteration=3)
     config.episode.simulation_duration = 1.0
     training = Training(config, initial_mlr(config, gait_figures(config)), state)
-    assert training.best_mlr() == mlr
+    assert training.trained_mlr() == mlr
     assert main(["walk", "--policy", str(out / "policy.yaml"), "--duration", "0.3",
                  "--path", "arc", "--radius", "1.0"]) == 0
 
@@ -158,7 +158,7 @@ def test_training_over_speeds_trains_each_cell(tmp_path, capsys):
     state = yaml.safe_load((out / "checkpoint.yaml").read_text())
     assert sorted(state["learners"]) == ["0.0@0.12", "0.0@0.2"]
     assert sorted(r["commanded_speed"] for r in state["records"]) == [0.12] * 4 + [0.2] * 4
-    for which in ("initial", "held_out_initial", "held_out_final"):
+    for which in ("initial", "held_out_initial", "held_out_best", "held_out_final"):
         assert set(state["evaluations"][which]) == {"0.0@0.12", "0.0@0.2"}, which
     config = TrainConfig(curvatures=[0.0], speeds=[0.12, 0.2], learner="cmaes", iterations=2,
                          rollouts_per_iteration=2)
@@ -166,7 +166,7 @@ def test_training_over_speeds_trains_each_cell(tmp_path, capsys):
     init = initial_mlr(config.validate(), gait_figures(config))
     training = Training(config, init, state)
     trained = load_yaml_typed(out / "policy.yaml", MlrParams).validate()
-    assert trained == training.best_mlr() and trained.grid() == init.grid()
+    assert trained == training.trained_mlr() and trained.grid() == init.grid()
     # Each cell's knot is its best candidate or its initial policy; every other knot is the
     # initial one.
     cells = {c.index: c for c in training.cells}
@@ -208,6 +208,20 @@ def test_the_trained_mlr_keeps_a_knots_initial_policy_unless_a_candidate_beat_it
     assert trained[2] == pytest.approx(init.matrix()[2])  # 0.6 and 0.55 < 0.65: kept
     # The curve's point: knot 0's 0.62 on its one curvature, knot 1's kept 0.65 on its two.
     assert training.best_so_far() == [pytest.approx((0.62 + 2 * 0.65) / 3)]
+    # The held-out walks have the last word: knot 0's best, the rollouts' winner, is dropped
+    # where it loses its held-out walk to the initial policy, and kept where it wins it.
+
+    def held(straight):
+        return {"0.0@0.2": terms(_result(straight), 0.5), "1.0@0.2": terms(_result(0.6), 0.5),
+                "-1.0@0.2": terms(_result(0.6), 0.5)}
+
+    training.evaluations["held_out_initial"] = held(0.7)
+    training.evaluations["held_out_best"] = held(0.65)
+    assert not any(training.picked().values())
+    assert training.trained_mlr() == init
+    training.evaluations["held_out_best"] = held(0.75)
+    assert [training.picked()[c] for c in training.cells] == [True, False]
+    assert training.trained_mlr() == training.best_mlr()
 
 
 def test_a_killed_run_resumes_to_the_same_policy_and_payoff(tmp_path):

@@ -20,11 +20,16 @@ reported term. A rollout that failed twice scores NaN (the learners' failure pay
 stops (RunError) when every rollout of an iteration failed, or an evaluation walk did: it
 writes nothing more, and DIR keeps the checkpoint it had.
 
-What a run reports is measured on held-out walks: the initial and the trained MLR walked on
-every training curvature and speed for HELD_OUT_FACTOR × the rollouts' duration (the walk
-command's default 20 s at the default 10 s rollouts). The trained MLR's candidates were picked
-on the rollouts, which are deterministic: walked again on them, it would score the maximum that
-picked it, not what a user's walk gets.
+What a run reports is measured on held-out walks: the initial MLR and the rollouts' best
+walked on every training curvature and speed for HELD_OUT_FACTOR × the rollouts' duration (the
+walk command's default 20 s at the default 10 s rollouts). The rollouts are deterministic, so
+their best, walked again on them, would score the maximum that picked it, not what a user's
+walk gets. The trained MLR takes per cell the rollouts' best only where it beat the initial
+policy on the held-out walks too (by the mean objective over the cell's curvatures), and keeps
+the initial policy elsewhere: a candidate that won a 10 s rollout by a tempo the motors cannot
+hold for 20 s is dropped. The pick uses the held-out walks, so the trained MLR's payoff is
+reported on them as walked again (the same walks where no cell changed); a user's walks at
+other speeds or curvatures are the test of what carries over (docs/mlr.md).
 
 DIR is a folder `train` made (drake_cpg.io.OutputFolder: an empty or new one, locked while the
 run lasts). It holds, written atomically after every iteration:
@@ -32,7 +37,8 @@ run lasts). It holds, written atomically after every iteration:
   every told batch, replayed exactly on resume), the rollouts' records, wall time, and a last
   line with the SHA-256 of the rest; it is checked whole (`load_training`, through
   drake_cpg.apps.checkpoint) before a resume;
-- policy.yaml: the best MLR so far (per cell the best candidate seen), an MlrParams file;
+- policy.yaml: the best MLR so far (per cell the best candidate seen), once done the
+  trained MLR (the pick above), an MlrParams file;
 - learning_curve.png: per iteration, the mean objective and each payoff term vs rollouts.
 """
 
@@ -171,10 +177,10 @@ class TrainConfig:
         return self
 
     def rollouts(self) -> int:
-        """Rollouts of the whole run: every iteration's, and the three evaluations (the
-        initial MLR on the training walks and on the held-out ones, the trained MLR on the
-        held-out ones)."""
-        return ((self.iterations * self.rollouts_per_iteration + 3) * len(self.curvatures)
+        """Rollouts of the whole run, at most: every iteration's, and the four evaluations
+        (the initial MLR on the training walks and on the held-out ones, the rollouts' best
+        and the trained MLR on the held-out ones)."""
+        return ((self.iterations * self.rollouts_per_iteration + 4) * len(self.curvatures)
                 * len(self.speeds))
 
     def knots(self) -> list[float]:
@@ -344,6 +350,25 @@ class Training:
         return self._with({cell: entries for cell, entries in best.items()
                            if entries is not None})
 
+    def picked(self) -> dict[Cell, bool]:
+        """Per cell, whether the trained MLR takes the rollouts' best: it beat the initial
+        policy on the held-out walks too (the module docstring)."""
+        before, best = (self.evaluations[f"held_out_{w}"] for w in ("initial", "best"))
+
+        def score(evaluation, cell):
+            return np.mean([evaluation[walk_key(k, cell.speed)]["objective"]
+                            for k in self.curvatures[cell.knot]])
+
+        return {cell: bool(score(best, cell) > score(before, cell)) for cell in self.cells}
+
+    def trained_mlr(self) -> MlrParams:
+        """The MLR a finished run gives: per cell the rollouts' best where `picked`, else
+        the initial policy."""
+        picked = self.picked()
+        return self._with({cell: entries for cell, (_, entries) in
+                           ((c, self._best(c)) for c in self.cells)
+                           if entries is not None and picked[cell]})
+
     def _best(self, cell: Cell, iterations: int | None = None):
         """(objective, entries) of the cell's best candidate within the first `iterations`
         (all), or the initial policy's objective and None when none beats it."""
@@ -506,9 +531,14 @@ def train(config: TrainConfig, out: str | Path, resume: bool = False,
             "payoff_final": mean_total(after),
             "evaluation": {"walks": "held out: every training curvature and speed walked for "
                                     f"{HELD_OUT_FACTOR:g} × the rollouts' duration; the "
-                                    "candidates were picked on the rollouts",
+                                    "candidates were ranked on the rollouts, and a cell keeps "
+                                    "its best only where it beat the initial policy on these "
+                                    "walks (`picked`), so payoff_final is on the walks that "
+                                    "made that pick",
                            "duration_s": held_out_s(config)},
             "cells": {k: {"before": before[k], "after": after[k]} for k in before},
+            "picked": {cell.key: "learned" if use else "initial"
+                       for cell, use in training.picked().items()},
             "policy": str(out / POLICY)}
 
 
@@ -540,8 +570,15 @@ def _run(training: Training, executor: Executor, out: Path, progress: bool | Non
             bar.set_postfix(best=f"{best:.3f}", rollouts_min=f"{rate:.1f}")
             bar.update(1)
     if "held_out_final" not in training.evaluations:
-        training.evaluations["held_out_final"] = evaluate(
-            executor, config, training.best_mlr(), "trained", held_out_s(config))
+        evaluations = training.evaluations
+        evaluations["held_out_best"] = evaluate(executor, config, training.best_mlr(),
+                                                "rollouts' best", held_out_s(config))
+        picked = set(training.picked().values())
+        # Walked again only when the pick mixes: else it is one of the two walked already.
+        evaluations["held_out_final"] = (
+            dict(evaluations["held_out_best"]) if picked == {True} else
+            dict(evaluations["held_out_initial"]) if picked == {False} else
+            evaluate(executor, config, training.trained_mlr(), "trained", held_out_s(config)))
         training.wall_s += time.perf_counter() - start
         write_outputs(out, training)
 
@@ -553,8 +590,9 @@ def write_outputs(out: Path, training: Training) -> None:
 
     atomic_write(out / CHECKPOINT, with_checksum(
         yaml.safe_dump(_plain(training.state()), sort_keys=False)))
+    done = "held_out_final" in training.evaluations
     atomic_write(out / POLICY, "# drake_cpg MLR parameters, from `drake-cpg train`\n"
-                 + yaml_dump_typed(training.best_mlr()))
+                 + yaml_dump_typed(training.trained_mlr() if done else training.best_mlr()))
     plot_learning_curve(training.records, out / CURVE, training.best_so_far())
 
 
