@@ -249,6 +249,8 @@ def DiscreteCpgLayer_(T):
         step, instead of one call per integrator stage and per output (docs/walking.md).
         """
 
+        _ROW = 2 * len(MOTORS) + 2  # a period's row: the targets, the rhythm neuron's (x, y)
+
         def _construct(self, network_sets, feedback: bool = True, onset_s: float = 1.0,
                        time_step: float = 1e-3, initial_policy=None, initial_weights=None,
                        sensor_period: float = 0.01, converter=None):
@@ -314,17 +316,16 @@ def DiscreteCpgLayer_(T):
                                   s0[[0, self._K]]])
             return np.tile(row, self._sensor_steps)
 
-        def _row(self, context) -> np.ndarray:
-            """The latest period's row for the context's time t: that of the step from
-            t − h, the latest step taken (periods start at multiples of sensor_period)."""
-            period = context.get_discrete_state(self._period_index).get_value()
-            width = len(period) // self._sensor_steps
+        def _row(self, context, stop: int) -> np.ndarray:
+            """Entries [:stop] of the latest period's row for the context's time t: that of
+            the step from t − h, the latest step taken (periods start at multiples of
+            sensor_period). One slice of the state: this runs at every plant step."""
             start = (round(_value(context.get_time()) / self.time_step) - 1) \
-                % self._sensor_steps * width
-            return period[start:start + width]
+                % self._sensor_steps * self._ROW
+            return context.get_discrete_state(self._period_index).get_value()[start:start + stop]
 
         def CalcHeldTargets(self, context, output):
-            output.SetFromVector(self._row(context)[:-2])
+            output.SetFromVector(self._row(context, 2 * len(MOTORS)))
 
         def _step(self, context, discrete_state):
             # The kernel reads the state and writes the next one and the period through views
@@ -341,7 +342,7 @@ def DiscreteCpgLayer_(T):
                 discrete_state.get_mutable_vector(self._period_index).get_mutable_value())
 
         def CalcPhase(self, context, output):
-            xy = self._row(context)[-2:]
+            xy = self._row(context, self._ROW)[-2:]
             output.SetFromVector(phase(xy[:1], xy[1:]))
 
     return Impl

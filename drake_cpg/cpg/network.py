@@ -244,12 +244,18 @@ def oscillators_rhs(x, y, omega0, osc, dx, dy):
         else:
             c[i], s[i] = 1.0 + 0.0 * r, 0.0 * r
     v = np.empty_like(x)
+    # A network's neurons follow its rhythm neuron in rising ratio: each power of the rhythm's
+    # phasor goes on from the previous neuron's (the same products in the same order).
+    ref_c, ref_s, last, power = c[0], s[0], -1, 0
     for i in range(n):  # 0 for a rhythm neuron (ratio 1, bias 0, its own rhythm)
         j = rhythm_of[i]
         if osc.integer_ratios:
-            ref_c, ref_s = c[j], s[j]
-            for _ in range(int(ratio[i]) - 1):
+            ratio_i = int(ratio[i])
+            if j != last or ratio_i < power:
+                ref_c, ref_s, last, power = c[j], s[j], j, 1
+            while power < ratio_i:
                 ref_c, ref_s = ref_c * c[j] - ref_s * s[j], ref_s * c[j] + ref_c * s[j]
+                power += 1
         else:
             angle = ratio[i] * np.arctan2(s[j], c[j])
             ref_c, ref_s = np.cos(angle), np.sin(angle)

@@ -83,7 +83,9 @@ class FootPressureSensor(LeafSystem):
             for gid in nao.plant.GetCollisionGeometriesForBody(body):
                 name = inspector.GetName(gid).split("::")[-1].removesuffix("_collision")
                 if name.removesuffix("_rim") in FSRS:
-                    self._slot[gid] = FSRS.index(name.removesuffix("_rim"))
+                    # By the id's integer: a dict lookup by GeometryId costs two pybind calls
+                    # (hash and equality), by int one (get_value), per contact.
+                    self._slot[gid.get_value()] = FSRS.index(name.removesuffix("_rim"))
         if len(self._slot) != 2 * len(FSRS):
             raise ValueError(f"found {len(self._slot)} FSR and rim spheres in the model, "
                              f"expected {2 * len(FSRS)}")
@@ -113,9 +115,9 @@ class FootPressureSensor(LeafSystem):
         for i in range(results.num_point_pair_contacts()):
             info = results.point_pair_contact_info(i)
             pair = info.point_pair()
-            slot = slots.get(pair.id_A)
+            slot = slots.get(pair.id_A.get_value())
             if slot is None:
-                slot = slots.get(pair.id_B)
+                slot = slots.get(pair.id_B.get_value())
                 if slot is None:
                     continue
             # Normal component of the contact force; its sign depends on which of the two
