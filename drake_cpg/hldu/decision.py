@@ -141,7 +141,8 @@ def stop_speed(path_speed, remaining_m, deceleration: float) -> np.ndarray:
 def pace(last: float, target: float, step: float) -> float:
     """The paced path speed (m/s) one update on from `last`, towards the path's own `target`
     by at most `step` (m/s) (module docstring)."""
-    return float(np.clip(target, last - step, last + step))
+    # Python's min and max, not np.clip: the same value for floats, at a tenth of the cost.
+    return float(min(max(target, last - step), last + step))
 
 
 class _Path:
@@ -151,6 +152,8 @@ class _Path:
         spec.validate()
         self.spec, self.geometry = spec, paths.make_path(spec)
         self.length = paths.path_length(spec)
+        # The speed of a path without a speed profile, which own_speed needs not look up.
+        self._speed = None if paths.has_speed_profile(spec) else float(spec.speed)
 
     def left(self, s: float, speed: float, config: HlduConfig) -> float:
         """d (m) at progress s (m) and progress rate `speed` (m/s): inf where the HLDU does
@@ -161,6 +164,8 @@ class _Path:
 
     def own_speed(self, s: float) -> float:
         """The path's own speed at progress s (m), m/s."""
+        if self._speed is not None:
+            return self._speed
         return float(paths.command_speed(self.spec, [s])[0])
 
     def speed(self, s: float, speed: float, stopped: bool, paced: float,
