@@ -249,13 +249,16 @@ _CORE_TAGS = {f"tag:yaml.org,2002:{t}" for t in ("map", "seq", "str", "int", "fl
                                                   "bool", "null")}
 
 
-def _check_tags(text: str, name: str) -> None:
+def _check_tags(text: str, name: str, loader=None) -> None:
     """Refuses the YAML tags Drake's loader would ignore: one on the document's root, and
-    any `!!python/...` one."""
+    any `!!python/...` one. `loader`: PyYAML's (default libyaml's CSafeLoader where PyYAML
+    has it, ten times faster on a network file than the pure-Python SafeLoader; the same
+    nodes)."""
     import yaml
 
+    loader = loader or getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)  # nodes only: nothing is built
+        root = yaml.compose(text, Loader=loader)  # nodes only: nothing is built
     except yaml.YAMLError:
         return  # Drake's parser names the problem
     seen, todo = set(), [root] if root is not None else []

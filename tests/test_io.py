@@ -2,9 +2,11 @@
 checked before the work, files checked against their checksum, tags in configuration files."""
 
 import os
+from importlib.resources import files
 from pathlib import Path
 
 import pytest
+import yaml
 
 from drake_cpg.apps.walk import WalkScenario
 from drake_cpg.cli import main
@@ -12,6 +14,7 @@ from drake_cpg.errors import InputError
 from drake_cpg.io import (
     MARKER,
     OutputFolder,
+    _check_tags,
     atomic_write,
     check_writable,
     load_yaml_typed,
@@ -139,12 +142,15 @@ def test_a_checked_file_is_read_back_only_whole(tmp_path):
         read_checked(path, "checkpoint", 1000)
 
 
-@pytest.mark.parametrize("text", [
+TAGGED = [
     "!!python/object/apply:os.system\nsimulation_duration: 1.0\n",
     "--- !!python/object/apply:os.system\nsimulation_duration: 1.0\n",
     "--- !Scenario\nsimulation_duration: 1.0\n",
     "world: !!python/object/apply:os.system\n  slope_deg: 1.0\n",
-])
+]
+
+
+@pytest.mark.parametrize("text", TAGGED)
 def test_a_tag_the_loader_would_ignore_is_refused(tmp_path, text):
     # On main a tagged root was accepted and its tag ignored.
     path = tmp_path / "scenario.yaml"
@@ -154,6 +160,30 @@ def test_a_tag_the_loader_would_ignore_is_refused(tmp_path, text):
     assert "\n" not in str(e.value)
     assert load_yaml_typed(None, WalkScenario, data="simulation_duration: 1.0\n"
                            ).simulation_duration == 1.0
+
+
+def _nodes(node):
+    """A composed YAML node as nested tuples of its tags and scalar values."""
+    if isinstance(node.value, str):
+        return node.tag, node.value
+    return node.tag, tuple(tuple(_nodes(n) for n in item) if isinstance(item, tuple)
+                           else _nodes(item) for item in node.value)
+
+
+@pytest.mark.skipif(not hasattr(yaml, "CSafeLoader"), reason="PyYAML built without libyaml")
+def test_libyaml_composes_the_nodes_the_pure_loader_does():
+    # The tag check composes with libyaml's loader where PyYAML has one: it must see the tags
+    # and values the pure-Python SafeLoader sees, on the packaged networks (what every walk
+    # loads) and on the documents a tag check refuses.
+    data = files("drake_cpg") / "data"
+    texts = [p.read_text() for p in data.iterdir() if p.name.endswith("_cpg.yaml")]
+    assert len(texts) >= 3
+    for text in texts + TAGGED + ["a: &x [1, {b: 2.5e-3}]\nc: *x\nd: !!float '1'\n"]:
+        assert _nodes(yaml.compose(text, Loader=yaml.CSafeLoader)) == \
+            _nodes(yaml.compose(text, Loader=yaml.SafeLoader))
+    for text in TAGGED:
+        with pytest.raises(InputError, match="tag"):
+            _check_tags(text, "scenario.yaml", loader=yaml.SafeLoader)
 
 
 def test_a_tagged_root_is_refused_by_the_cli(tmp_path, capsys):

@@ -2,7 +2,9 @@
 rate, the motor targets and their rates, and the discrete layer's steps; the equations are in
 drake_cpg.cpg.layer's docstring. The kernels take the network set as named tuples
 (`network.Oscillators`, `LoadReadout`, `Targets`, built by drake_cpg.cpg.layer_readout) and
-the policy vector by its entries' names (drake_cpg.cpg.policy)."""
+the policy vector by its entries' names (drake_cpg.cpg.policy). Their compiled variants take
+in the kernels they call (network.oscillators_rhs), but numba's on-disk cache is keyed by this
+file alone: after a change of one of those, clear drake_cpg/cpg/__pycache__."""
 
 from typing import NamedTuple
 
