@@ -149,17 +149,7 @@ def plot_walk(logs: RunLogs, path: PathSpec, path_out, joints: list[int] | None 
     fig = Figure(figsize=(12, 7))
     grid = fig.add_gridspec(len(joints), 2, width_ratios=[1.1, 1.4])
     top = fig.add_subplot(grid[:, 0])
-    xy = logs["plant_state"][:, 4:6]
-    reach = max(0.5, float(progress(path, xy).max()) * 1.1)
-    ref = sample(path, np.linspace(0, reach, 400))
-    top.plot(ref[:, 0], ref[:, 1], "k--", lw=1, label="commanded path")
-    top.plot(xy[:, 0], xy[:, 1], lw=2, label="torso")
-    top.plot(xy[-1, 0], xy[-1, 1], "o")
-    top.set_aspect("equal", adjustable="datalim")
-    top.set_xlabel("x (m)")
-    top.set_ylabel("y (m)")
-    top.grid(alpha=0.3)
-    top.legend(loc="best", fontsize=8)
+    _top_down(top, logs, path)
     top.set_title(title)
     desired, measured = logs["desired_state"], logs["estimated_state"]
     ax = None
@@ -210,16 +200,23 @@ def plot_speed_profile(logs: RunLogs, path: PathSpec, path_out,
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     ax.set_title(title)
+    _top_down(top, logs, path)
+    save_figure(fig, path_out)
+
+
+def _top_down(ax, logs: RunLogs, path: PathSpec) -> None:
+    """The torso's path from above against the commanded one (to its end, or a little past
+    the torso's reach)."""
+    xy = logs["plant_state"][:, 4:6]
     end = path_length(path)
     if end == math.inf:
-        end = max(0.5, float(progress(path, xy).max()) * 1.05)
+        end = max(0.5, float(progress(path, xy).max()) * 1.1)
     ref = sample(path, np.linspace(0, end, 400))
-    top.plot(ref[:, 0], ref[:, 1], "k--", lw=1, label="commanded path")
-    top.plot(xy[:, 0], xy[:, 1], lw=2, label="torso")
-    top.plot(xy[-1, 0], xy[-1, 1], "o")
-    top.set_aspect("equal", adjustable="datalim")
-    top.set_xlabel("x (m)")
-    top.set_ylabel("y (m)")
-    top.grid(alpha=0.3)
-    top.legend(loc="best", fontsize=8)
-    save_figure(fig, path_out)
+    ax.plot(ref[:, 0], ref[:, 1], "k--", lw=1, label="commanded path")
+    ax.plot(xy[:, 0], xy[:, 1], lw=2, label="torso")
+    ax.plot(xy[-1, 0], xy[-1, 1], "o")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
