@@ -218,10 +218,18 @@ def test_the_trained_mlr_keeps_a_knots_initial_policy_unless_a_candidate_beat_it
     training.evaluations["held_out_initial"] = held(0.7)
     training.evaluations["held_out_best"] = held(0.65)
     assert not any(training.picked().values())
-    assert training.trained_mlr() == init
+    assert training.mixed_mlr() == init
     training.evaluations["held_out_best"] = held(0.75)
     assert [training.picked()[c] for c in training.cells] == [True, False]
-    assert training.trained_mlr() == training.best_mlr()
+    assert training.mixed_mlr() == training.best_mlr()
+    # And of the whole MLRs, the one that walked its held-out walks best: a mix that falls
+    # where neither of its parts did is not shipped.
+    training.evaluations["held_out_final"] = held(0.2)
+    assert training.choice() == "best" and training.trained_mlr() == training.best_mlr()
+    training.evaluations["held_out_best"] = held(0.6)
+    assert training.choice() == "initial" and training.trained_mlr() == init
+    training.evaluations["held_out_final"] = held(0.9)
+    assert training.choice() == "mixed" and training.trained_mlr() == training.mixed_mlr()
 
 
 def test_a_killed_run_resumes_to_the_same_policy_and_payoff(tmp_path):

@@ -24,12 +24,14 @@ What a run reports is measured on held-out walks: the initial MLR and the rollou
 walked on every training curvature and speed for HELD_OUT_FACTOR × the rollouts' duration (the
 walk command's default 20 s at the default 10 s rollouts). The rollouts are deterministic, so
 their best, walked again on them, would score the maximum that picked it, not what a user's
-walk gets. The trained MLR takes per cell the rollouts' best only where it beat the initial
-policy on the held-out walks too (by the mean objective over the cell's curvatures), and keeps
-the initial policy elsewhere: a candidate that won a 10 s rollout by a tempo the motors cannot
-hold for 20 s is dropped. The pick uses the held-out walks, so the trained MLR's payoff is
-reported on them as walked again (the same walks where no cell changed); a user's walks at
-other speeds or curvatures are the test of what carries over (docs/mlr.md).
+walk gets. The held-out walks then pick the trained MLR: the mix that takes per cell the
+rollouts' best only where it beat the initial policy there too (by the mean objective over the
+cell's curvatures) is walked as well, since cells blend where a steered walk's curvature and
+speed fall between knots; and of the three whole MLRs (the initial one, the rollouts' best, the
+mix) the one of the highest mean objective on the held-out walks is the trained MLR. So a run
+never ships an MLR that walked its held-out walks worse than the one it started from, and its
+payoff_final is on the walks that made that pick; a user's walks at other speeds or curvatures
+are the test of what carries over (docs/mlr.md).
 
 DIR is a folder `train` made (drake_cpg.io.OutputFolder: an empty or new one, locked while the
 run lasts). It holds, written atomically after every iteration:
@@ -91,6 +93,8 @@ LEARNED = ("turn", "heading_gain", "step_amplitude", "frequency_scale", "lateral
            "torso_pitch")
 # The held-out walks that report a run: this many times the rollouts' duration (module doc).
 HELD_OUT_FACTOR = 2.0
+# The whole MLRs the held-out walks pick from, and their evaluations (module doc).
+HELD_OUT = {"initial": "held_out_initial", "best": "held_out_best", "mixed": "held_out_final"}
 # The cost guard: a 10 s rollout takes about 4 s on one core (docs/benchmarks.md), so this is
 # some five days on one core, or eight hours on sixteen.
 MAX_ROLLOUTS = 100_000
@@ -361,13 +365,24 @@ class Training:
 
         return {cell: bool(score(best, cell) > score(before, cell)) for cell in self.cells}
 
-    def trained_mlr(self) -> MlrParams:
-        """The MLR a finished run gives: per cell the rollouts' best where `picked`, else
-        the initial policy."""
+    def mixed_mlr(self) -> MlrParams:
+        """Per cell the rollouts' best where `picked`, else the initial policy."""
         picked = self.picked()
         return self._with({cell: entries for cell, (_, entries) in
                            ((c, self._best(c)) for c in self.cells)
                            if entries is not None and picked[cell]})
+
+    def choice(self) -> str:
+        """Which whole MLR a finished run gives (the module docstring): "initial", "best"
+        (the rollouts') or "mixed", the first of the highest mean held-out objective."""
+        scores = {which: np.mean([t["objective"] for t in self.evaluations[key].values()])
+                  for which, key in HELD_OUT.items()}
+        return max(scores, key=lambda which: scores[which])
+
+    def trained_mlr(self) -> MlrParams:
+        """The MLR a finished run gives: the `choice`."""
+        return {"initial": lambda: self.init, "best": self.best_mlr,
+                "mixed": self.mixed_mlr}[self.choice()]()
 
     def _best(self, cell: Cell, iterations: int | None = None):
         """(objective, entries) of the cell's best candidate within the first `iterations`
@@ -525,20 +540,25 @@ def train(config: TrainConfig, out: str | Path, resume: bool = False,
     finally:
         if own:
             executor.close()
-    before, after = (training.evaluations[f"held_out_{w}"] for w in ("initial", "final"))
+    choice = training.choice()
+    before, after = (training.evaluations[HELD_OUT[w]] for w in ("initial", choice))
     return {"learner": config.learner, "rollouts": len(training.records),
             "wall_s": training.wall_s, "payoff_initial": mean_total(before),
             "payoff_final": mean_total(after),
             "evaluation": {"walks": "held out: every training curvature and speed walked for "
                                     f"{HELD_OUT_FACTOR:g} × the rollouts' duration; the "
-                                    "candidates were ranked on the rollouts, and a cell keeps "
-                                    "its best only where it beat the initial policy on these "
-                                    "walks (`picked`), so payoff_final is on the walks that "
-                                    "made that pick",
+                                    "candidates were ranked on the rollouts, and these walks "
+                                    "picked the trained MLR (`picked`), so payoff_final is on "
+                                    "the walks that made that pick",
                            "duration_s": held_out_s(config)},
             "cells": {k: {"before": before[k], "after": after[k]} for k in before},
-            "picked": {cell.key: "learned" if use else "initial"
-                       for cell, use in training.picked().items()},
+            "picked": {"mlr": choice,
+                       "held_out_objective": {
+                           w: float(np.mean([t["objective"] for t in
+                                             training.evaluations[key].values()]))
+                           for w, key in HELD_OUT.items()},
+                       "mixed_cells": {cell.key: "learned" if use else "initial"
+                                       for cell, use in training.picked().items()}},
             "policy": str(out / POLICY)}
 
 
@@ -574,13 +594,14 @@ def _run(training: Training, executor: Executor, out: Path, progress: bool | Non
         evaluations["held_out_best"] = evaluate(executor, config, training.best_mlr(),
                                                 "rollouts' best", held_out_s(config))
         picked = set(training.picked().values())
-        # Walked again only when the pick mixes: else it is one of the two walked already.
+        # The mix is walked only when it mixes: else it is one of the two walked already.
         evaluations["held_out_final"] = (
             dict(evaluations["held_out_best"]) if picked == {True} else
             dict(evaluations["held_out_initial"]) if picked == {False} else
-            evaluate(executor, config, training.trained_mlr(), "trained", held_out_s(config)))
+            evaluate(executor, config, training.mixed_mlr(), "mixed", held_out_s(config)))
         training.wall_s += time.perf_counter() - start
-        write_outputs(out, training)
+    # Also for a run resumed once done: its policy.yaml is this code's pick from its walks.
+    write_outputs(out, training)
 
 
 def write_outputs(out: Path, training: Training) -> None:
