@@ -165,8 +165,11 @@ def policy_learning(out: Path, quick: bool) -> str:
         run = out / learner
         resume = (run / "checkpoint.yaml").exists()
         s = train(replace(base, learner=learner), run, resume=resume, workers=2)
+        objective = s["picked"]["held_out_objective"]
         rows.append(f"| {learner} | {s['rollouts']} | {s['payoff_initial']:.3f} | "
-                    f"{s['payoff_final']:.3f} | {s['wall_s']:.0f} |")
+                    f"{s['payoff_final']:.3f} | {s['picked']['mlr']} | "
+                    + " / ".join(f"{objective[w]:.3f}" for w in ("initial", "best", "mixed"))
+                    + f" | {s['wall_s']:.0f} |")
     return ("Training from the hand-designed MLR on the curvatures "
             f"{', '.join(f'{k:g}' for k in base.curvatures)} 1/m at "
             f"{', '.join(f'{v:g}' for v in base.speeds)} m/s, learning "
@@ -175,10 +178,13 @@ def policy_learning(out: Path, quick: bool) -> str:
             f"{base.episode.world.plant.time_step * 1e3:g} ms step, steered by its HLDU; "
             f"velocity penalty {base.velocity_penalty:g}; docs/mlr.md, \"Over curvature and "
             "speed\"). Payoff: the mean total over the cells of one held-out walk each (twice "
-            "the rollouts' duration), which training did not pick on; besides its "
-            "rollouts, a run walks every cell three times to evaluate.\n\n"
-            "| learner | rollouts | payoff before | payoff after | wall (s) |\n"
-            "|---|---|---|---|---|\n" + "\n".join(rows) +
+            "the rollouts' duration), the walks that pick the trained MLR; besides its "
+            "rollouts, a run walks every cell three or four times to evaluate. The held-out "
+            "walks pick the trained MLR of three: the initial one, the rollouts' best, or their "
+            "mix per cell (docs/mlr.md, \"The rollouts rank, the held-out walks pick\").\n\n"
+            "| learner | rollouts | payoff before | payoff after | MLR picked | held-out "
+            "objective: initial / best / mixed | wall (s) |\n"
+            "|---|---|---|---|---|---|---|\n" + "\n".join(rows) +
             "\n\nPolicy gradient:\n\n![pg](pg/learning_curve.png)\n\nCMA-ES:\n\n"
             "![cmaes](cmaes/learning_curve.png)")
 
@@ -198,7 +204,7 @@ def speed(out: Path, quick: bool) -> str:
     learned_file = out.parent / "policy_learning" / "pg" / POLICY
     figs = [GaitFigures.of(load_network(n)) for n in BASIC_GAITS]
     mlrs = {"hand-designed (the default)": WalkScenario().mlr_params(figs),
-            "learned by PG (policy_learning)": load_yaml_typed(learned_file, MlrParams)}
+            "trained by PG (policy_learning)": load_yaml_typed(learned_file, MlrParams)}
     speeds = [PathSpec().speed] if quick else [*GRID_SPEEDS, figs[-1].speed_mps]
     curvatures = [0.0] if quick else list(GRID_CURVATURES)
     cells = [(v, k) for v in speeds for k in curvatures]
@@ -239,7 +245,8 @@ def speed(out: Path, quick: bool) -> str:
                        for n in mlrs) for k in curvatures) + " |")
     spline = replay_speed_change(out, quick)
     return ("The MLR sets the speed as the HLDU commands it: the hand-designed grid, and the one "
-            "that policy gradient trained in the experiment above, walked "
+            "that policy gradient trained in the experiment above (the MLR its held-out walks "
+            "picked), walked "
             f"{scenario.simulation_duration:g} s on every command of the grid (v × κ: "
             f"{', '.join(f'{v:.3g}' for v in speeds)} m/s × "
             f"{', '.join(f'{k:g}' for k in curvatures)} 1/m; right turns are the negative "
@@ -247,7 +254,7 @@ def speed(out: Path, quick: bool) -> str:
             "HLDU steering).\n\n![commanded against achieved speed](speed_grid.png)\n\n"
             "| MLR | mean payoff | falls | worst speed error | worst lateral RMSE | fastest "
             f"joint (× no-load) | walks past {FAST_JOINT:g}× |\n|---|---|---|---|---|---|---|\n"
-            + "\n".join(rows) + "\n\nAchieved speed (m/s), hand-designed / learned:\n\n"
+            + "\n".join(rows) + "\n\nAchieved speed (m/s), hand-designed / trained:\n\n"
             "| commanded (m/s) | " + " | ".join(f"κ {k:+g}" for k in curvatures) + " |\n|"
             + "---|" * (len(curvatures) + 1) + "\n" + "\n".join(cell_rows) + "\n\n" + spline)
 
