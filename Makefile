@@ -30,7 +30,7 @@ test-all: venv
 bench: venv
 	$(VENV)/bin/drake-cpg bench --out docs/benchmarks.md
 
-# The seed paper's experiments as figures and tables in docs/report/index.md (under an hour on
+# The seed paper's experiments as figures and tables in docs/report/index.md (about two hours on
 # two cores; a stopped run continues where it stopped).
 report: venv
 	$(VENV)/bin/drake-cpg report --out docs/report

@@ -1,16 +1,111 @@
 # drake_cpg MLR parameters, from `drake-cpg train`
 curvatures: [0.0, 0.5, 1.0, 2.0]
+speeds: [0.04953663036140977, 0.1, 0.15257277981683912, 0.2, 0.3]
+speed_limits: [0.3031259061271517, 0.3031259061271517, 0.3031259061271517, 0.15257277981683912]
+gaits:
+  networks: [slow, default, fast]
+  crossfades:
+  - [0.09907326072281954, 0.15257277981683912]
+  - [0.15257277981683912, 0.3031259061271517]
 policies:
-- frequency_scale: 0.9755652435079389
-  step_amplitude: 1.256619550335861
+- frequency_scale: 1.0
+  step_amplitude: 0.5
   turn: 0.0
-  lateral_sway: 1.0853345030812553
+  lateral_sway: 1.0
   arm_swing: 1.0
-  torso_pitch: -0.04574209512879163
+  torso_pitch: 0.0
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 4.494384845231129
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 0.5
+  turn: 0.5210882820116874
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 0.5
+  turn: 1.0421765640233749
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 0.5
+  turn: 2.0843531280467498
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.0
+  lateral_sway: 0.8326405497661777
+  arm_swing: 1.0
+  torso_pitch: -0.025784320695892315
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 8.011043650595331
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.19961614452111798
+  lateral_sway: 0.7233287826159007
+  arm_swing: 1.0
+  torso_pitch: -0.04761220864706461
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 7.121448384891817
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 1.0192070843192917
+  lateral_sway: 0.7008441414794775
+  arm_swing: 1.0
+  torso_pitch: 0.0010830707311899612
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 9.700063628429328
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 2.0843273602893473
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.0
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
@@ -23,20 +118,108 @@ policies:
   gyro_roll_gain: 0.05
   heading_gain: 5.0
   phase_reset_gain: 1.0
-- frequency_scale: 0.9103231763228951
-  step_amplitude: 1.119348776393607
-  turn: 1.109849775452573
-  lateral_sway: 0.7919196640265425
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 1.0414333147925283
+  lateral_sway: 1.0
   arm_swing: 1.0
-  torso_pitch: 0.09555596659551441
+  torso_pitch: 0.0
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 12.98815795831233
+  heading_gain: 5.0
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
   turn: 2.0828666295850566
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.0
+  lateral_sway: 0.7491955492311153
+  arm_swing: 1.0
+  torso_pitch: -0.005258355552708538
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 4.669034074070161
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.5187042790913375
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 1.037408558182675
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 2.07481711636535
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.0
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.5145117528918824
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 1.029023505783765
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 2.05804701156753
   lateral_sway: 1.0
   arm_swing: 1.0
   torso_pitch: 0.0
