@@ -158,7 +158,7 @@ def test_training_over_speeds_trains_each_cell(tmp_path, capsys):
     state = yaml.safe_load((out / "checkpoint.yaml").read_text())
     assert sorted(state["learners"]) == ["0.0@0.12", "0.0@0.2"]
     assert sorted(r["commanded_speed"] for r in state["records"]) == [0.12] * 4 + [0.2] * 4
-    for which in ("initial", "held_out_initial", "held_out_best", "held_out_final"):
+    for which in ("initial", "held_out_initial", "held_out_best", "held_out_mixed"):
         assert set(state["evaluations"][which]) == {"0.0@0.12", "0.0@0.2"}, which
     config = TrainConfig(curvatures=[0.0], speeds=[0.12, 0.2], learner="cmaes", iterations=2,
                          rollouts_per_iteration=2)
@@ -224,11 +224,11 @@ def test_the_trained_mlr_keeps_a_knots_initial_policy_unless_a_candidate_beat_it
     assert training.mixed_mlr() == training.best_mlr()
     # And of the whole MLRs, the one that walked its held-out walks best: a mix that falls
     # where neither of its parts did is not shipped.
-    training.evaluations["held_out_final"] = held(0.2)
+    training.evaluations["held_out_mixed"] = held(0.2)
     assert training.choice() == "best" and training.trained_mlr() == training.best_mlr()
     training.evaluations["held_out_best"] = held(0.6)
     assert training.choice() == "initial" and training.trained_mlr() == init
-    training.evaluations["held_out_final"] = held(0.9)
+    training.evaluations["held_out_mixed"] = held(0.9)
     assert training.choice() == "mixed" and training.trained_mlr() == training.mixed_mlr()
 
 

@@ -25,7 +25,7 @@ RECORD_KEYS = ("iteration", "knot", "candidate", "curvature", "commanded_speed",
 # The evaluations (drake_cpg.apps.train): the initial MLR on the rollouts' walks and on the
 # held-out ones from the start, the rollouts' best and their per-cell mix with the initial MLR
 # on the held-out ones once training is done.
-STARTED, DONE = ("initial", "held_out_initial"), ("held_out_best", "held_out_final")
+STARTED, DONE = ("initial", "held_out_initial"), ("held_out_best", "held_out_mixed")
 # A checkpoint's size cap: its configuration and evaluations, and per rollout a record and a
 # learner's candidate (under 1 kB each in practice).
 CHECKPOINT_BYTES, ROLLOUT_BYTES = 1 << 16, 1 << 11

@@ -94,7 +94,7 @@ LEARNED = ("turn", "heading_gain", "step_amplitude", "frequency_scale", "lateral
 # The held-out walks that report a run: this many times the rollouts' duration (module doc).
 HELD_OUT_FACTOR = 2.0
 # The whole MLRs the held-out walks pick from, and their evaluations (module doc).
-HELD_OUT = {"initial": "held_out_initial", "best": "held_out_best", "mixed": "held_out_final"}
+HELD_OUT = {"initial": "held_out_initial", "best": "held_out_best", "mixed": "held_out_mixed"}
 # The cost guard: a 10 s rollout takes about 4 s on one core (docs/benchmarks.md), so this is
 # some five days on one core, or eight hours on sixteen.
 MAX_ROLLOUTS = 100_000
@@ -183,7 +183,7 @@ class TrainConfig:
     def rollouts(self) -> int:
         """Rollouts of the whole run, at most: every iteration's, and the four evaluations
         (the initial MLR on the training walks and on the held-out ones, the rollouts' best
-        and the trained MLR on the held-out ones)."""
+        and their mix on the held-out ones)."""
         return ((self.iterations * self.rollouts_per_iteration + 4) * len(self.curvatures)
                 * len(self.speeds))
 
@@ -372,11 +372,15 @@ class Training:
                            ((c, self._best(c)) for c in self.cells)
                            if entries is not None and picked[cell]})
 
+    def held_out_scores(self) -> dict[str, float]:
+        """The mean objective over the held-out walks of each whole MLR of HELD_OUT."""
+        return {which: float(np.mean([t["objective"] for t in self.evaluations[key].values()]))
+                for which, key in HELD_OUT.items()}
+
     def choice(self) -> str:
         """Which whole MLR a finished run gives (the module docstring): "initial", "best"
         (the rollouts') or "mixed", the first of the highest mean held-out objective."""
-        scores = {which: np.mean([t["objective"] for t in self.evaluations[key].values()])
-                  for which, key in HELD_OUT.items()}
+        scores = self.held_out_scores()
         return max(scores, key=lambda which: scores[which])
 
     def trained_mlr(self) -> MlrParams:
@@ -553,10 +557,7 @@ def train(config: TrainConfig, out: str | Path, resume: bool = False,
                            "duration_s": held_out_s(config)},
             "cells": {k: {"before": before[k], "after": after[k]} for k in before},
             "picked": {"mlr": choice,
-                       "held_out_objective": {
-                           w: float(np.mean([t["objective"] for t in
-                                             training.evaluations[key].values()]))
-                           for w, key in HELD_OUT.items()},
+                       "held_out_objective": training.held_out_scores(),
                        "mixed_cells": {cell.key: "learned" if use else "initial"
                                        for cell, use in training.picked().items()}},
             "policy": str(out / POLICY)}
@@ -589,13 +590,13 @@ def _run(training: Training, executor: Executor, out: Path, progress: bool | Non
                         if not math.isnan(r["objective"])), default=math.nan)
             bar.set_postfix(best=f"{best:.3f}", rollouts_min=f"{rate:.1f}")
             bar.update(1)
-    if "held_out_final" not in training.evaluations:
+    if "held_out_mixed" not in training.evaluations:
         evaluations = training.evaluations
         evaluations["held_out_best"] = evaluate(executor, config, training.best_mlr(),
                                                 "rollouts' best", held_out_s(config))
         picked = set(training.picked().values())
         # The mix is walked only when it mixes: else it is one of the two walked already.
-        evaluations["held_out_final"] = (
+        evaluations["held_out_mixed"] = (
             dict(evaluations["held_out_best"]) if picked == {True} else
             dict(evaluations["held_out_initial"]) if picked == {False} else
             evaluate(executor, config, training.mixed_mlr(), "mixed", held_out_s(config)))
@@ -611,7 +612,7 @@ def write_outputs(out: Path, training: Training) -> None:
 
     atomic_write(out / CHECKPOINT, with_checksum(
         yaml.safe_dump(_plain(training.state()), sort_keys=False)))
-    done = "held_out_final" in training.evaluations
+    done = "held_out_mixed" in training.evaluations
     atomic_write(out / POLICY, "# drake_cpg MLR parameters, from `drake-cpg train`\n"
                  + yaml_dump_typed(training.trained_mlr() if done else training.best_mlr()))
     plot_learning_curve(training.records, out / CURVE, training.best_so_far())
