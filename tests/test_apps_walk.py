@@ -235,6 +235,16 @@ def test_the_default_walk_takes_its_speed_from_the_command():
         assert s["forward_speed_mps"] == pytest.approx(command, rel=0.1)
 
 
+def test_the_fast_gaits_top_speed_on_a_1_m_arc_stays_within_the_motors():
+    # At the fast gait's own speed its onset on a 1 m right arc back-drove LKneePitch to 1.19×
+    # its no-load speed at 1.27 s, and the walk fell at 3.71 s; the hand grid's cap on 1 m
+    # arcs (TIGHT_ARC_SHARE) keeps that gait's stimulation below where this begins.
+    top = GaitFigures.of(load_network("fast")).speed_mps
+    path = PathSpec(kind="arc", radius=1.0, turn="right", speed=top)
+    s = run_walk(WalkScenario(simulation_duration=4.0, path=path)).summary
+    assert not s["fell"] and s["overspeed"] is None
+
+
 def test_one_cpg_walks_at_its_own_pace_whatever_the_command():
     # --cpg names one network and keeps the speed-blind MLR of before the gaits were blended:
     # the grid leaking into it would make the two commands walk apart.

@@ -17,6 +17,7 @@ from drake_cpg.mlr.system import (
     MlrPolicy,
     default_grid,
     default_knots,
+    hand_speed_limits,
     policy_at,
 )
 
@@ -146,6 +147,18 @@ def test_speed_limits_keep_the_fast_gait_off_tight_arcs():
     ctx = mlr.CreateDefaultContext()
     mlr.command_input.FixValue(ctx, [-2.0, 0.3])
     np.testing.assert_allclose(mlr.gait_weights_output.Eval(ctx), [0.0, 1.0, 0.0])
+
+
+def test_a_training_grid_caps_its_knots_as_the_walk_caps_them():
+    # train builds its grid on its own knot curvatures; a cap that is not the default walk's
+    # linear one between KNOTS (a step at 1 m arcs, say) would train a cell at a stimulation
+    # the default walk never gives there.
+    walk = default_grid(GAITS, STIMULATION, speed_limits=hand_speed_limits(GAITS))
+    knots = [0.0, 0.8, 1.25, 2.5]
+    trained = default_grid(GAITS, STIMULATION, curvatures=knots,
+                           speed_limits=hand_speed_limits(GAITS, knots))
+    for kappa in knots:
+        assert trained.stimulation(-kappa, 0.3) == pytest.approx(walk.stimulation(kappa, 0.3))
 
 
 def test_a_curvature_only_file_loads_as_one_speed(tmp_path):

@@ -142,9 +142,10 @@ STEERING_LEARNED = ["turn", "heading_gain", "lateral_sway", "torso_pitch"]
 
 def report_training(quick: bool) -> TrainConfig:
     """The training policy_learning runs (for both learners): the grid's curvatures, both
-    turn signs, at three speeds."""
+    turn signs, at three speeds (the fastest under the hand grid's cap on 1 m arcs, so that
+    every cell walks at its commanded speed)."""
     config = TrainConfig(curvatures=[0.0] if quick else [0.0, 0.5, -0.5, 1.0, -1.0],
-                         speeds=[PathSpec().speed] if quick else [0.1, 0.2, 0.3],
+                         speeds=[PathSpec().speed] if quick else [0.1, 0.2, 0.28],
                          iterations=2 if quick else 3,
                          rollouts_per_iteration=3 if quick else 8,
                          learned=list(STEERING_LEARNED), velocity_penalty=5.0)

@@ -47,6 +47,10 @@ from drake_cpg.mlr.mapping import GaitFigures, default_turn, gait_weights
 
 KNOTS = (0.0, 0.5, 1.0, 2.0)  # 1/m: straight, and arcs of 2, 1 and 0.5 m
 KNOT_MERGE_MPS = 0.005  # default_grid: a further speed knot this close replaces a hand one
+# hand_speed_limits on 1 m arcs. The fast gait's onset there back-drove a knee past 1.02× its
+# no-load speed from 0.291 m/s, 0.96 of that gait's speed (fell at 0.2975 and at its top, on a
+# right arc); from 0.27 to 0.29 m/s both turns walked clean (docs/mlr.md).
+TIGHT_ARC_SHARE = 0.94
 TURN = INDEX["turn"]
 LOWER = np.array([BOUNDS[n][0] for n in NAMES])
 UPPER = np.array([BOUNDS[n][1] for n in NAMES])
@@ -193,10 +197,14 @@ def default_grid(gaits: list[GaitFigures], stimulation: GaitStimulation,
 
 
 def hand_speed_limits(gaits: list[GaitFigures], curvatures=KNOTS) -> list[float]:
-    """The hand-designed grid's cap on the stimulation at each knot curvature: every gait on
-    arcs of 1 m and more, all but the fastest on tighter ones (the fast gait's joints are
-    driven past their no-load speed on 0.5 m arcs, docs/gait.md)."""
-    return [gaits[-1].speed_mps if c <= 1.0 else gaits[-2].speed_mps for c in curvatures]
+    """The hand-designed grid's cap on the stimulation at each of `curvatures` (1/m), linear
+    in |κ| between the caps at KNOTS and held past the last: every gait on straight lines and
+    2 m arcs; TIGHT_ARC_SHARE of the fastest gait's speed on 1 m arcs; all but the fastest on
+    0.5 m arcs (the fast gait's joints are driven past their no-load speed there,
+    docs/gait.md)."""
+    fast = gaits[-1].speed_mps
+    caps = (fast, fast, TIGHT_ARC_SHARE * fast, gaits[-2].speed_mps)
+    return [float(np.interp(abs(c), KNOTS, caps)) for c in curvatures]
 
 
 def check_reach(params: MlrParams, gaits: list[GaitFigures], names: list[str],
