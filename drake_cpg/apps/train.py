@@ -257,14 +257,16 @@ def initial_mlr(config: TrainConfig, figs: list[GaitFigures]) -> MlrParams:
 
 def check_cells(config: TrainConfig, init: MlrParams, figs: list[GaitFigures]) -> None:
     """InputError for a training speed the MLR cannot walk: above its fastest gait, or above
-    its speed limit at a training curvature (the cell's policy would never be walked)."""
+    its speed limit at a training curvature (the MLR caps the walk there below the cell's
+    command, which its rollouts could then not walk)."""
     for v in config.speeds:
         check_reach(init, figs, config.episode.networks(), v)
         for k in config.curvatures:
             if init.stimulation(k, v) < v:
                 raise InputError(f"speed {v:g} m/s on the curvature {k:g} 1/m is above the "
                                  f"MLR's limit there, {init.stimulation(k, v):.3g} m/s "
-                                 "(speed_limits): its policy would never be walked")
+                                 "(speed_limits): the walk there is capped below the cell's "
+                                 "command")
 
 
 def path_of(kappa: float, speed: float) -> PathSpec:
