@@ -198,13 +198,13 @@ def default_grid(gaits: list[GaitFigures], stimulation: GaitStimulation,
 
 def hand_speed_limits(gaits: list[GaitFigures], curvatures=KNOTS) -> list[float]:
     """The hand-designed grid's cap on the stimulation at each of `curvatures` (1/m), linear
-    in |κ| between the caps at KNOTS and held past the last: every gait on straight lines and
+    in |κ| between these and held past the last: every gait on straight lines and
     2 m arcs; TIGHT_ARC_SHARE of the fastest gait's speed on 1 m arcs; all but the fastest on
     0.5 m arcs (the fast gait's joints are driven past their no-load speed there,
     docs/gait.md)."""
     fast = gaits[-1].speed_mps
-    caps = (fast, fast, TIGHT_ARC_SHARE * fast, gaits[-2].speed_mps)
-    return [float(np.interp(abs(c), KNOTS, caps)) for c in curvatures]
+    caps = {0.0: fast, 0.5: fast, 1.0: TIGHT_ARC_SHARE * fast, 2.0: gaits[-2].speed_mps}
+    return [float(np.interp(abs(c), list(caps), list(caps.values()))) for c in curvatures]
 
 
 def check_reach(params: MlrParams, gaits: list[GaitFigures], names: list[str],
