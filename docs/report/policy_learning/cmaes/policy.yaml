@@ -1,7 +1,7 @@
 # drake_cpg MLR parameters, from `drake-cpg train`
 curvatures: [0.0, 0.5, 1.0, 2.0]
-speeds: [0.04953663036140977, 0.1, 0.15257277981683912, 0.2, 0.3]
-speed_limits: [0.3031259061271517, 0.3031259061271517, 0.3031259061271517, 0.15257277981683912]
+speeds: [0.04953663036140977, 0.1, 0.15257277981683912, 0.2, 0.28, 0.3031259061271517]
+speed_limits: [0.3031259061271517, 0.3031259061271517, 0.28493835175952253, 0.15257277981683912]
 gaits:
   networks: [slow, default, fast]
   crossfades:
@@ -55,35 +55,35 @@ policies:
 - frequency_scale: 1.0
   step_amplitude: 1.0
   turn: 0.0
-  lateral_sway: 0.8326405497661777
+  lateral_sway: 1.0
   arm_swing: 1.0
-  torso_pitch: -0.025784320695892315
+  torso_pitch: 0.0
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 8.011043650595331
+  heading_gain: 5.0
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 0.19961614452111798
-  lateral_sway: 0.7233287826159007
+  turn: 0.5210818400723368
+  lateral_sway: 1.0
   arm_swing: 1.0
-  torso_pitch: -0.04761220864706461
+  torso_pitch: 0.0
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 7.121448384891817
+  heading_gain: 5.0
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 1.0192070843192917
-  lateral_sway: 0.7008441414794775
+  turn: 1.0421636801446736
+  lateral_sway: 1.0
   arm_swing: 1.0
-  torso_pitch: 0.0010830707311899612
+  torso_pitch: 0.0
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 9.700063628429328
+  heading_gain: 5.0
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
@@ -143,13 +143,13 @@ policies:
 - frequency_scale: 1.0
   step_amplitude: 1.0
   turn: 0.0
-  lateral_sway: 0.7491955492311153
+  lateral_sway: 1.0
   arm_swing: 1.0
-  torso_pitch: -0.005258355552708538
+  torso_pitch: 0.0
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 4.669034074070161
+  heading_gain: 5.0
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
@@ -197,7 +197,7 @@ policies:
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 0.5145117528918824
+  turn: 0.5153448274501349
   lateral_sway: 1.0
   arm_swing: 1.0
   torso_pitch: 0.0
@@ -208,7 +208,7 @@ policies:
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 1.029023505783765
+  turn: 1.0306896549002698
   lateral_sway: 1.0
   arm_swing: 1.0
   torso_pitch: 0.0
@@ -219,7 +219,51 @@ policies:
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 2.05804701156753
+  turn: 2.0613793098005395
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.0
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.5143817905669003
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 1.0287635811338005
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 2.057527162267601
   lateral_sway: 1.0
   arm_swing: 1.0
   torso_pitch: 0.0

@@ -1,7 +1,7 @@
 # drake_cpg MLR parameters, from `drake-cpg train`
 curvatures: [0.0, 0.5, 1.0, 2.0]
-speeds: [0.04953663036140977, 0.1, 0.15257277981683912, 0.2, 0.3]
-speed_limits: [0.3031259061271517, 0.3031259061271517, 0.3031259061271517, 0.15257277981683912]
+speeds: [0.04953663036140977, 0.1, 0.15257277981683912, 0.2, 0.28, 0.3031259061271517]
+speed_limits: [0.3031259061271517, 0.3031259061271517, 0.28493835175952253, 0.15257277981683912]
 gaits:
   networks: [slow, default, fast]
   crossfades:
@@ -55,24 +55,24 @@ policies:
 - frequency_scale: 1.0
   step_amplitude: 1.0
   turn: 0.0
-  lateral_sway: 1.0
+  lateral_sway: 0.8006107298564589
   arm_swing: 1.0
-  torso_pitch: 0.0
+  torso_pitch: -0.06
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 5.0
+  heading_gain: 4.843820951588896
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 0.5210818400723368
-  lateral_sway: 1.0
+  turn: 0.4443935104846939
+  lateral_sway: 0.8271751963050196
   arm_swing: 1.0
   torso_pitch: 0.0
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 5.0
+  heading_gain: 5.973556967203714
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
@@ -143,9 +143,20 @@ policies:
 - frequency_scale: 1.0
   step_amplitude: 1.0
   turn: 0.0
-  lateral_sway: 1.0
+  lateral_sway: 0.7422174010527245
   arm_swing: 1.0
-  torso_pitch: 0.0
+  torso_pitch: -0.044566065054053805
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 4.727158685547019
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.21870427909133738
+  lateral_sway: 0.9
+  arm_swing: 1.0
+  torso_pitch: -0.02999999999999997
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
@@ -153,29 +164,62 @@ policies:
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 0.5187042790913375
-  lateral_sway: 1.0
+  turn: 1.0374085581826753
+  lateral_sway: 0.8
   arm_swing: 1.0
   torso_pitch: 0.0
   knee_bend: 0.0
   gyro_pitch_gain: 0.05
   gyro_roll_gain: 0.05
-  heading_gain: 5.0
-  phase_reset_gain: 1.0
-- frequency_scale: 1.0
-  step_amplitude: 1.0
-  turn: 1.037408558182675
-  lateral_sway: 1.0
-  arm_swing: 1.0
-  torso_pitch: 0.0
-  knee_bend: 0.0
-  gyro_pitch_gain: 0.05
-  gyro_roll_gain: 0.05
-  heading_gain: 5.0
+  heading_gain: 3.0
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
   turn: 2.07481711636535
+  lateral_sway: 1.0
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 5.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.0
+  lateral_sway: 1.0956797552700692
+  arm_swing: 1.0
+  torso_pitch: 0.030000000000000027
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 4.243714589496922
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 0.21534482745013506
+  lateral_sway: 0.9
+  arm_swing: 1.0
+  torso_pitch: 0.0
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 6.0
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 1.0306896549002698
+  lateral_sway: 0.8298915726835472
+  arm_swing: 1.0
+  torso_pitch: 0.027574554417187425
+  knee_bend: 0.0
+  gyro_pitch_gain: 0.05
+  gyro_roll_gain: 0.05
+  heading_gain: 7.511343562182182
+  phase_reset_gain: 1.0
+- frequency_scale: 1.0
+  step_amplitude: 1.0
+  turn: 2.0613793098005395
   lateral_sway: 1.0
   arm_swing: 1.0
   torso_pitch: 0.0
@@ -197,7 +241,7 @@ policies:
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 0.5145117528918824
+  turn: 0.5143817905669003
   lateral_sway: 1.0
   arm_swing: 1.0
   torso_pitch: 0.0
@@ -208,7 +252,7 @@ policies:
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 1.029023505783765
+  turn: 1.0287635811338005
   lateral_sway: 1.0
   arm_swing: 1.0
   torso_pitch: 0.0
@@ -219,7 +263,7 @@ policies:
   phase_reset_gain: 1.0
 - frequency_scale: 1.0
   step_amplitude: 1.0
-  turn: 2.05804701156753
+  turn: 2.057527162267601
   lateral_sway: 1.0
   arm_swing: 1.0
   torso_pitch: 0.0
