@@ -61,6 +61,27 @@ def test_a_partial_bench_keeps_the_sections_it_did_not_measure():
     assert again.count("by `bench`") == 1 and again.count("by `bench --only b c`") == 2
 
 
+def test_a_section_measured_again_keeps_the_notes_below_its_stamp():
+    """Hand-written history sits below a section's stamp and below the intro (which sections
+    predate the motor model, the cost ratio's earlier runs): `bench --only walk` dropped both
+    when it rewrote the walk's section and the header."""
+    from drake_cpg.bench import Section, render
+
+    first = render([Section("A", ["x"], [["1"]], notes="generated")], "bench")
+    by_hand = first.replace("\n\n## A", "\n\nOlder sections ran elsewhere.\n\n## A") + (
+        "\nOn the 20th the ratio was 1.69.\n")
+    again = render([Section("A", ["x"], [["2"]], notes="generated")], "bench --only a",
+                   by_hand)
+    assert again.count("Older sections ran elsewhere.") == 1
+    assert again.count("On the 20th the ratio was 1.69.") == 1
+    assert "| 2 |" in again and "| 1 |" not in again and again.count("generated") == 1
+    stamp = next(line for line in again.splitlines() if line.startswith("_Measured"))
+    assert again.index(stamp) < again.index("On the 20th") and "`bench --only a` on " in stamp
+    # A third run changes nothing but the table.
+    assert render([Section("A", ["x"], [["2"]], notes="generated")], "bench --only a",
+                  again) == again
+
+
 def test_a_full_bench_keeps_the_hand_written_sections(tmp_path, monkeypatch):
     """docs/benchmarks.md has sections no benchmark writes (what each speed-up saved): a run
     of every benchmark must rewrite the measured ones and keep those."""

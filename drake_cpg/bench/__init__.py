@@ -109,18 +109,43 @@ def MakeBarePlantDiagram(world: WorldConfig, llj: LljConfig, source: LeafSystem)
     return builder.Build()
 
 
+INTRO = ("Each section says when, by which command and on which machine it was measured. "
+         "Notes written below a section's stamp, and paragraphs below this one, stay when the "
+         "bench runs again.")
+STAMP = "_Measured "
+
+
 def render(sections: list[Section], command: str, previous: str = "") -> str:
-    """docs/benchmarks.md: the sections, each stamped with the date and `command`; given the
-    previous text (a partial run, `bench --only`), its sections not measured again stay, in
-    their place, with their own stamps."""
-    today = _dt.date.today().isoformat()
-    stamp = f"_Measured {today} by `{command}`._"
-    fresh = {s.title: f"{s.markdown()}\n\n{stamp}\n" for s in sections}
+    """docs/benchmarks.md: the sections, each stamped with the date, `command` and the machine.
+    Given the previous text (a partial run, `bench --only`), its sections not measured again
+    stay, in their place, with their own stamps; what was written by hand stays too: the
+    paragraphs after the intro, and in a section measured again, what follows its stamp."""
+    stamp = f"{STAMP}{_dt.date.today().isoformat()} by `{command}` on {machine_line()}._"
     kept = _sections(previous)
+    fresh = {s.title: f"{s.markdown()}\n\n{stamp}\n" + _after_stamp(kept.get(s.title, ""))
+             for s in sections}
     body = [fresh.pop(title, text) for title, text in kept.items()] + list(fresh.values())
-    parts = ["# Benchmarks", "", f"On {machine_line()}; every section says when and by which "
-             "command it was measured.", "", *body]
-    return "\n".join(parts)
+    return "\n".join(["# Benchmarks", "", INTRO, "", *_header_notes(previous), *body])
+
+
+def _after_stamp(section: str) -> str:
+    """What a section holds below its stamp line (notes by hand), or nothing."""
+    lines = section.splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith(STAMP):
+            rest = "\n".join(lines[i + 1:]).strip()
+            return f"\n{rest}\n" if rest else ""
+    return ""
+
+
+def _header_notes(text: str) -> list[str]:
+    """The paragraphs between the title and the first section, less the first (the intro the
+    writer makes), each followed by a blank line."""
+    head = text.split("\n## ", 1)[0] if "\n## " in text else ""
+    paragraphs = [p.strip() for p in head.split("\n\n") if p.strip()]
+    if paragraphs and paragraphs[0].startswith("# "):
+        paragraphs = paragraphs[1:]
+    return [line for p in paragraphs[1:] for line in (p, "")]
 
 
 def _sections(text: str) -> dict[str, str]:

@@ -58,7 +58,8 @@ def cost_section(duration: float, repeats: int = 3) -> Section:
     }
     rounds = np.array([[run() for run in runs.values()] for _ in range(repeats)])
     rtf = np.median(rounds, axis=0)
-    ratio = np.median(rounds[:, :1] / rounds, axis=0)  # bare / each, round by round
+    per_round = rounds[:, :1] / rounds  # bare / each, round by round
+    ratio, walk_rounds = np.median(per_round, axis=0), per_round[:, 2]
     per_step = h / rtf * 1e6  # wall µs per plant step
     return Section(
         title="Walking: the whole controller vs the bare plant",
@@ -72,12 +73,13 @@ def cost_section(duration: float, repeats: int = 3) -> Section:
                  "cpg_us_per_step": per_step[2] - per_step[1]},
         notes=(f"{duration:g} s of straight walking at the default {h * 1e3:g} ms step, each "
                f"diagram run {repeats} times in turn; medians, and the cost ratio is the median "
-               "of the per-round ratios. The replays start from the walk's first state and "
-               "replay its targets as the plant received them (recorded at every step, held). "
-               "The difference between the second and third rows is what the layers above the "
-               "LLJ add (the CPG layer, the HLDU, the MLR, the attitude filter and the balance "
-               f"reflexes, all Python): {per_step[2] - per_step[1]:.0f} µs per step. The "
-               "continuous layer gives the "
+               f"of the per-round ratios (the walk's: {walk_rounds.min():.2f} to "
+               f"{walk_rounds.max():.2f}, the spread the machine's noise gives). The replays "
+               "start from the walk's first state and replay its targets as the plant received "
+               "them (recorded at every step, held). The difference between the second and "
+               "third rows is what the layers above the LLJ add (the CPG layer, the HLDU, the "
+               "MLR, the attitude filter and the balance reflexes, all Python): "
+               f"{per_step[2] - per_step[1]:.0f} µs per step. The continuous layer gives the "
                "same walk (tests/test_apps_walk.py) for two Python calls per step instead of "
                "one."),
     )
