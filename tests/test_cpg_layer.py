@@ -18,7 +18,12 @@ from pydrake.systems.primitives import (
 
 from drake_cpg.cpg import layer_kernels, layer_readout, network
 from drake_cpg.cpg.activity import GaitActivity
-from drake_cpg.cpg.layer import ContinuousCpgLayer, DiscreteCpgLayer, MakeCpgLayer
+from drake_cpg.cpg.layer import (
+    AddHeldTargets,
+    ContinuousCpgLayer,
+    DiscreteCpgLayer,
+    MakeCpgLayer,
+)
 from drake_cpg.cpg.layer_kernels import GYRO_FILTER_S, TURN_LIMIT
 from drake_cpg.cpg.layer_readout import LOAD_NETWORK, TURN_PREFIX, layer_state
 from drake_cpg.cpg.persistence import load_network
@@ -301,13 +306,15 @@ def test_missing_networks_are_refused():
         ContinuousCpgLayer(network.network_set(OMEGA, lonely, method="two-stage"))
 
 
-def _driven_layer(time_step, net=None, weights=None, theta0=0.0, duration=1.5, stops=False):
+def _driven_layer(time_step, net=None, weights=None, theta0=0.0, duration=1.5, stops=False,
+                  held=False):
     """The layer under moving inputs (sampled at 100 Hz: by zero-order holds before the
     continuous layer, by the discrete layer itself); returns its held targets every 1 ms for
     `duration` s. `net`: a set or the gaits' sets; `weights`: (start, centre, swing), the gait
     weights held at t = 0 and then centre + swing · sin(4t) (default: gait 0 alone);
     `theta0`: the root's phase at t = 0 (rad); `stops`: its activity (drake_cpg.cpg.activity)
-    falls at 0.27 s, rises again at 0.97 s and falls at 1.32 s (walk = sin(6t + 1) > ½)."""
+    falls at 0.27 s, rises again at 0.97 s and falls at 1.32 s (walk = sin(6t + 1) > ½);
+    `held`: the discrete layer's targets as the walk reads them, through AddHeldTargets."""
     h = 1e-3
     net = net or _set()
     gaits = 1 if isinstance(net, network.LcpgnnSet) else len(net)
@@ -346,7 +353,7 @@ def _driven_layer(time_step, net=None, weights=None, theta0=0.0, duration=1.5, s
         builder.Connect(source.get_output_port(), hold.get_input_port())
         builder.Connect(hold.get_output_port(), port)
         holds.append((hold, initial))
-    targets = cpg.desired_state_output
+    targets = AddHeldTargets(builder, cpg) if held else cpg.desired_state_output
     if time_step == 0:
         command_hold = builder.AddSystem(ZeroOrderHold(h, 50))
         builder.Connect(cpg.desired_state_output, command_hold.get_input_port())
@@ -402,6 +409,19 @@ def test_discrete_layer_reproduces_the_continuous_one(gaits):
     scale = np.abs(continuous).max(axis=1, keepdims=True) + 1e-12
     assert np.abs(discrete - continuous).max() / scale.max() < 1e-9
     assert np.abs(np.diff(continuous[:25], axis=1)).max() > 1e-3  # the targets move
+
+
+def test_the_walks_held_targets_are_the_layers_own_at_every_plant_step():
+    # AddHeldTargets picks each step's row in C++, by a ring turned at every step: a ring one
+    # step off, turning the wrong way or not at all, or a gate that lets another row through,
+    # reads other targets than desired_state, through stops, starts and changing weights.
+    net, weights = _gaits(), ([0.8, 0.2], [0.5, 0.5], [0.4, -0.4])
+    own = _driven_layer(1e-3, net, weights, stops=True)
+    held = _driven_layer(1e-3, net, weights, stops=True, held=True)
+    assert own.shape == held.shape and np.abs(np.diff(own[:25], axis=1)).max() > 1e-3
+    assert np.array_equal(held, own)  # exactly (a zero may change sign)
+    with pytest.raises(InputError, match="targets of a DiscreteCpgLayer"):
+        AddHeldTargets(DiagramBuilder(), ContinuousCpgLayer(_set()))
 
 
 def test_the_warm_up_compiles_what_the_discrete_layer_runs():

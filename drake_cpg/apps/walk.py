@@ -27,7 +27,12 @@ from pydrake.systems.primitives import Adder, ZeroOrderHold
 from drake_cpg.apps.walk_metrics import stop_summary, summarise_walk, vision_summary
 from drake_cpg.cpg.activity import GaitActivity
 from drake_cpg.cpg.balance import BalanceConfig, BalanceReflexes
-from drake_cpg.cpg.layer import ContinuousCpgLayer, DiscreteCpgLayer, MakeCpgLayer
+from drake_cpg.cpg.layer import (
+    AddHeldTargets,
+    ContinuousCpgLayer,
+    DiscreteCpgLayer,
+    MakeCpgLayer,
+)
 from drake_cpg.cpg.network import LcpgnnSet
 from drake_cpg.cpg.persistence import load_network
 from drake_cpg.cpg.policy import Policy
@@ -85,8 +90,8 @@ class WalkScenario:
     sensor_noise: SensorNoiseConfig = field(default_factory=SensorNoiseConfig)
     # The CPG layer as a discrete system stepped once per plant step by the same
     # second-order Runge–Kutta step the Simulator would take (fast: one Python call per
-    # step); false: the continuous system integrated by the Simulator (the reference, and
-    # the one to linearise). Both give the same targets (docs/walking.md).
+    # sensor period, none per step); false: the continuous system integrated by the Simulator
+    # (the reference, and the one to linearise). Both give the same targets (docs/walking.md).
     cpg_discrete: bool = True
     # One CPG network set, walked at its own pace whatever the commanded speed: a packaged
     # basic gait by name (slow, default, fast) or a learned set's YAML file; empty: the
@@ -333,8 +338,9 @@ def MakeWalkingDiagram(scenario: WalkScenario, meshcat: Meshcat | None = None,
                                                                  port.size()))
         builder.Connect(port, holds[name].get_input_port())
         builder.Connect(holds[name].get_output_port(), cpg_input)
-    targets = cpg.desired_state_output
-    if not scenario.cpg_discrete:
+    if scenario.cpg_discrete:
+        targets = AddHeldTargets(builder, cpg)
+    else:
         holds["command_hold"] = builder.AddNamedSystem("command_hold", ZeroOrderHold(
             time_step, 2 * len(MOTORS)))
         builder.Connect(cpg.desired_state_output, holds["command_hold"].get_input_port())

@@ -80,8 +80,8 @@ def cost_section(duration: float, repeats: int = 3) -> Section:
                "third rows is what the layers above the LLJ add (the CPG layer, the HLDU, the "
                "MLR, the attitude filter and the balance reflexes, all Python): "
                f"{per_step[2] - per_step[1]:.0f} µs per step. The continuous layer gives the "
-               "same walk (tests/test_apps_walk.py) for two Python calls per step instead of "
-               "one."),
+               "same walk (tests/test_apps_walk.py) for two Python calls per step, where the "
+               "discrete one makes none (its targets picked by AddHeldTargets)."),
     )
 
 

@@ -61,8 +61,16 @@ import math
 import numpy as np
 from pydrake.autodiffutils import AutoDiffXd
 from pydrake.common.value import AbstractValue
-from pydrake.systems.framework import BasicVector_, LeafSystem_, ValueProducer
+from pydrake.systems.framework import (
+    BasicVector_,
+    DiagramBuilder,
+    LeafSystem_,
+    OutputPort,
+    ValueProducer,
+)
+from pydrake.systems.primitives import LinearSystem, Multiplexer, Saturation, SparseMatrixGain
 from pydrake.systems.scalar_conversion import TemplateSystem
+from scipy.sparse import coo_matrix, csc_matrix
 
 from drake_cpg.cpg import network
 from drake_cpg.cpg.activity import SIZE as ACTIVITY_SIZE
@@ -246,7 +254,12 @@ def DiscreteCpgLayer_(T):
         and desired_state holds each over its plant step (from time and state: no update). Its
         targets are those of the continuous layer behind holds on its inputs and its targets,
         to rounding, for one Python update per sensor period and one output evaluation per
-        step, instead of one call per integrator stage and per output (docs/walking.md).
+        step, instead of one call per integrator stage and per output (docs/walking.md); the
+        walk reads them through AddHeldTargets, which makes no Python call per step.
+
+        Output period_rows (52 per plant step of a sensor period): the latest period's rows,
+        one per step, each its targets (50) and the rhythm neuron's (x, y): a copy of the
+        state, made by Drake, from which AddHeldTargets selects desired_state.
         """
 
         _ROW = 2 * len(MOTORS) + 2  # a period's row: the targets, the rhythm neuron's (x, y)
@@ -289,6 +302,8 @@ def DiscreteCpgLayer_(T):
                 "desired_state", 2 * len(MOTORS), self.CalcHeldTargets, depends)
             self.rhythm_phase_output = self.DeclareVectorOutputPort(
                 "rhythm_phase", 1, self.CalcPhase, depends)
+            self.period_rows_output = self.DeclareStateOutputPort("period_rows",
+                                                                  self._period_index)
 
         def _construct_copy(self, other, converter=None):
             Impl._construct(self, other.network_sets, other.feedback, other.onset_s,
@@ -367,6 +382,54 @@ def MakeCpgLayer(network_sets, feedback: bool = True, onset_s: float = 1.0,
         return ContinuousCpgLayer(network_sets, feedback, onset_s, initial_weights)
     return DiscreteCpgLayer(network_sets, feedback, onset_s, step, initial_policy,
                             initial_weights, sensor_period)
+
+
+# Larger than any target (rad) or rate (rad/s) of a layer: what turns a row off.
+_ROW_GATE = 1e6
+
+
+def AddHeldTargets(builder: DiagramBuilder, layer) -> OutputPort:
+    """The discrete layer's desired_state, selected from its period_rows by Drake's C++
+    primitives: the same values at every plant step (to the sign of a zero), without the
+    Python call per plant step that evaluating desired_state makes (≈ 7 % of the walk's time,
+    docs/benchmarks.md).
+
+    A ring of R = sensor_period / time_step complements of one-hot vectors, c = 1 − e_r, turns
+    once per time step (a discrete LinearSystem, from r = R − 1 at t = 0: simulate from t = 0)
+    and marks the row r = (n − 1) mod R that desired_state reads at plant step n. Each entry x
+    of row j passes as relu(x − M c_j) − relu(−x − M c_j), which is x in the marked row and 0
+    in the others (M > |x|), and the rows are summed: only additions of zeros, so exact. The
+    ring updates with the plant's discrete updates: everything read at a step sees one row.
+    """
+    if not hasattr(layer, "period_rows_output"):
+        raise InputError("AddHeldTargets picks the targets of a DiscreteCpgLayer; another "
+                         "system's are its desired_state output")
+    rows, width, n = layer._sensor_steps, layer._ROW, 2 * len(MOTORS)
+    ring = builder.AddNamedSystem("held_targets_ring", LinearSystem(
+        np.roll(np.eye(rows), 1, axis=0), np.zeros((rows, 0)), np.eye(rows),
+        np.zeros((rows, 0)), layer.time_step))
+    ring.configure_default_state(1.0 - np.eye(rows)[rows - 1])
+    stack = builder.AddNamedSystem("held_targets_stack", Multiplexer([rows * width, rows]))
+    builder.Connect(layer.period_rows_output, stack.get_input_port(0))
+    builder.Connect(ring.get_output_port(), stack.get_input_port(1))
+    # [x; −x] − M c for every target entry x of every row, then relu.
+    entry = np.arange(rows * n)
+    x, gate_of = entry // n * width + entry % n, rows * width + entry // n
+    both = np.arange(2 * rows * n)
+    gate = coo_matrix((np.concatenate([np.ones(rows * n), -np.ones(rows * n),
+                                       np.full(2 * rows * n, -_ROW_GATE)]),
+                       (np.concatenate([both, both]),
+                        np.concatenate([x, x, gate_of, gate_of]))),
+                      shape=(2 * rows * n, rows * width + rows))
+    split = builder.AddNamedSystem("held_targets_gate", SparseMatrixGain(gate.tocsc()))
+    relu = builder.AddNamedSystem("held_targets_relu", Saturation(
+        np.zeros(2 * rows * n), np.full(2 * rows * n, np.inf)))
+    total = builder.AddNamedSystem("held_targets", SparseMatrixGain(csc_matrix(
+        np.hstack([np.tile(np.eye(n), rows), -np.tile(np.eye(n), rows)]))))
+    builder.Connect(stack.get_output_port(), split.get_input_port())
+    builder.Connect(split.get_output_port(), relu.get_input_port())
+    builder.Connect(relu.get_output_port(), total.get_input_port())
+    return total.get_output_port()
 
 
 def _warm_up(r, steps: int) -> None:
