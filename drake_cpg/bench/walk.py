@@ -162,7 +162,8 @@ def layer_cost_section(quick: bool, gaits: tuple[str, ...] = ("default",)) -> Se
             calls = {"discrete layer: its update through Drake, once per sensor period "
                      "(which allocates the result)":
                      lambda f=fresh: discrete.EvalUniquePeriodicDiscreteUpdate(f()),
-                     "discrete layer: desired_state output through Drake, once per step":
+                     "discrete layer: desired_state output through Drake (the walk reads "
+                     "AddHeldTargets' instead, in C++)":
                      lambda f=fresh: discrete.desired_state_output.Eval(f())}
         else:
             calls = {"continuous layer: derivatives through Drake (twice per RK2 step)":
