@@ -154,3 +154,19 @@ def test_bench_cli_writes_the_figures_it_prints(tmp_path, capsys):
         bare = figures[f"bare_plant_standing_realtime_factor_{key}"]
         full = figures[f"stand_realtime_factor_{key}"]
         assert row[1:] == [f"{bare:.2f}×", f"{full:.2f}×", f"{bare / full:.2f} |"]
+
+
+def test_the_rollout_benchmarks_walk_the_default_scenarios_own_mlr():
+    # `make bench` stopped in the rollouts section: it built its episodes for one gait, and
+    # the default walk blends three. Their MLR must also share the runner's grid, or each
+    # rollout would build a diagram of its own and the reuse rows time rebuilds.
+    from drake_cpg.apps.rollouts import WalkRunner
+    from drake_cpg.apps.walk import WalkScenario
+    from drake_cpg.bench.rollouts import _episodes
+
+    runner = WalkRunner(WalkScenario(simulation_duration=0.2))
+    episodes = _episodes(runner, 3)
+    grid = runner.scenario.mlr_params(runner.figures(runner.scenario)).grid()
+    assert [e.mlr.grid() for e in episodes] == [grid] * 3
+    assert len({repr(e.mlr.policies) for e in episodes}) == 3
+    assert not runner.run(episodes[2])["fell"] and len(runner._diagrams) == 1

@@ -22,7 +22,6 @@ from drake_cpg.apps.walk import WalkScenario, run_walk
 from drake_cpg.bench import Section
 from drake_cpg.cpg.policy import Policy
 from drake_cpg.hldu.paths import PathSpec
-from drake_cpg.mlr.system import default_knots
 from drake_cpg.nao.joints import MOTORS
 
 STEPS_S = (1e-3, 1.5e-3, 2e-3)
@@ -130,11 +129,13 @@ def throughput_section(quick: bool) -> Section:
 
 
 def _episodes(runner: WalkRunner, count: int) -> list[Episode]:
-    """Walks of different policies on a straight path, as a learner's iteration asks them."""
-    (gait,) = runner.figures(runner.scenario)
-    return [Episode(default_knots(gait, Policy(
-        step_amplitude=0.9 + 0.2 * k / max(count - 1, 1), frequency_scale=1.0 - 0.05 * (k % 2))),
-        PathSpec()) for k in range(count)]
+    """Walks of different policies on a straight path, as a learner's iteration asks them:
+    the scenario's own MLR (one gait's knots or the basic gaits' grid) about other base
+    policies, so that the runner's diagram serves them all."""
+    scenario, figures = runner.scenario, runner.figures(runner.scenario)
+    return [Episode(dataclasses.replace(scenario, policy=Policy(
+        step_amplitude=0.9 + 0.2 * k / max(count - 1, 1), frequency_scale=1.0 - 0.05 * (k % 2))
+    ).mlr_params(figures), PathSpec()) for k in range(count)]
 
 
 def ray_section(quick: bool) -> Section:
