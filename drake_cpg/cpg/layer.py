@@ -391,15 +391,17 @@ _ROW_GATE = 1e6
 def AddHeldTargets(builder: DiagramBuilder, layer) -> OutputPort:
     """The discrete layer's desired_state, selected from its period_rows by Drake's C++
     primitives: the same values at every plant step (to the sign of a zero), without the
-    Python call per plant step that evaluating desired_state makes (≈ 7 % of the walk's time,
-    docs/benchmarks.md).
+    Python call per plant step that evaluating desired_state makes (5–7 % of the walk's time
+    in paired runs, docs/benchmarks.md).
 
     A ring of R = sensor_period / time_step complements of one-hot vectors, c = 1 − e_r, turns
     once per time step (a discrete LinearSystem, from r = R − 1 at t = 0: simulate from t = 0)
     and marks the row r = (n − 1) mod R that desired_state reads at plant step n. Each entry x
     of row j passes as relu(x − M c_j) − relu(−x − M c_j), which is x in the marked row and 0
     in the others (M > |x|), and the rows are summed: only additions of zeros, so exact. The
-    ring updates with the plant's discrete updates: everything read at a step sees one row.
+    ring turns in the discrete updates, after the plant's step and the LLJ's integral have
+    read a step's targets: all of them see the same row. A context reset to the defaults
+    (a reused diagram's next rollout) restarts the ring with the time.
     """
     if not hasattr(layer, "period_rows_output"):
         raise InputError("AddHeldTargets picks the targets of a DiscreteCpgLayer; another "
